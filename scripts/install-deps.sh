@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian packages quadlab needs, and only those that are missing.
+# Idempotent: a second run installs nothing and does not touch the network.
+#   scripts/install-deps.sh            build + test dependencies
+#   scripts/install-deps.sh --golden   also Octave/scipy, used only to regenerate golden values
+set -euo pipefail
+
+packages=(
+  build-essential cmake ccache pkg-config
+  libeigen3-dev        # linear algebra (dense matrices, Schur, SVD, LU)
+  libcli11-dev         # command-line parsing
+  nlohmann-json3-dev   # JSON in and out of the CLI
+  libyaml-cpp-dev      # study files (YAML with line numbers for error messages)
+  libfmt-dev           # formatting of messages and tables
+  libgtest-dev libgmock-dev  # unit tests
+  libbenchmark-dev     # benchmarks under bench/
+  gnuplot-nox          # figures (SVG/PNG) for the reports
+)
+if [[ "${1:-}" == "--golden" ]]; then
+  packages+=(octave octave-control python3-scipy python3-numpy)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Runs the bundled examples and studies with the real CLI and writes their results under OUT.
+#   scripts/run-studies.sh BIN OUT
+set -euo pipefail
+bin=${1:?usage: run-studies.sh BIN OUT}
+out=${2:?usage: run-studies.sh BIN OUT}
+here=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$out/systems"
+
+run() {  # run NAME ARGS...: writes OUT/NAME.json atomically
+  local name=$1; shift
+  local dest="$out/$name.json"
+  mkdir -p "$(dirname "$dest")"
+  "$bin" --pretty "$@" > "$dest.tmp"
+  mv "$dest.tmp" "$dest"
+  echo "  wrote $dest"
+}
+
+echo "quadlab: example systems"
+for sys in "$here"/examples/systems/*.json; do
+  name=$(basename "$sys" .json)
+  run "systems/$name.poles" lti poles --in "$sys"
+  run "systems/$name.ctrb" lti ctrb --in "$sys"
+done

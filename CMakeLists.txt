@@ -40,12 +40,36 @@ target_include_directories(quadlab PUBLIC
 target_link_libraries(quadlab PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp fmt::fmt)
 target_compile_definitions(quadlab PUBLIC QUADLAB_VERSION="${PROJECT_VERSION}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/quadlab/version.h @ONLY)
+target_include_directories(quadlab PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 # --- the command-line tool: every apps/quadlab/*.cc (commands register themselves) ----------
 file(GLOB QUADLAB_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/quadlab/*.cc)
 add_executable(quadlab_cli ${QUADLAB_APP_SOURCES})
 set_target_properties(quadlab_cli PROPERTIES OUTPUT_NAME quadlab RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(quadlab_cli PRIVATE quadlab CLI11::CLI11 fmt::fmt yaml-cpp)
+
+# --- installation: headers, library, CLI, CMake package config and pkg-config file ----------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS quadlab EXPORT quadlabTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS quadlab_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/quadlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/generated/quadlab/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadlab)
+if(EXISTS ${PROJECT_SOURCE_DIR}/embedded)
+  install(DIRECTORY embedded/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
+install(EXPORT quadlabTargets NAMESPACE quadlab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadlab)
+configure_package_config_file(cmake/quadlabConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/quadlabConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadlab)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadlabConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/quadlabConfig.cmake ${PROJECT_BINARY_DIR}/quadlabConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadlab)
+configure_file(cmake/quadlab.pc.in ${PROJECT_BINARY_DIR}/quadlab.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/quadlab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(QUADLAB_BUILD_TESTS)
   enable_testing()

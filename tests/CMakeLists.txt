@@ -32,3 +32,8 @@ if(QUADLAB_CLI_TESTS)
   add_dependencies(quadlab_cli_tests quadlab_cli)
   gtest_discover_tests(quadlab_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 endif()
+
+# Install the library and build a downstream project against it (find_package + pkg-config).
+add_test(NAME install.downstream_find_package
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/downstream_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.downstream_find_package PROPERTIES LABELS install TIMEOUT 300)

@@ -1,0 +1,53 @@
+// sin and cos of one argument evaluated together, without a libm call: the simulator's inner
+// loop needs the six trigonometric values of the Euler angles at every RK4 stage, and in a plain
+// loop sin/cos take most of the time (issue 8: 59 % of the instructions).
+//
+// Method: Cody–Waite reduction r = x − k·π/2 with a three-part π/2 (exact for |x| < 1e5), then the
+// minimax polynomials of fdlibm's __kernel_sin/__kernel_cos on |r| ≤ π/4 (degree 13 and 14).
+// Accuracy: within 2 ulp of the correctly rounded result on |x| < 1e5 (tested against std::sin/cos
+// in sim/fast_math_test.cc); arguments beyond 1e5 in magnitude, and NaN/Inf, fall back to
+// std::sin/std::cos.
+#pragma once
+
+#include <cmath>
+
+namespace quadlab::sim {
+
+/// Sets s = sin(x), c = cos(x) (see the file comment for accuracy).
+inline void sincos_fast(double x, double& s, double& c) {
+  if (!(std::abs(x) < 1e5)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPio2_1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
+  constexpr double kPio2_2 = 6.07710050630396597660e-11;   // next 33 bits
+  constexpr double kPio2_3 = 2.02226624879595063154e-21;   // the rest
+  constexpr double kRound = 6755399441055744.0;            // 1.5·2⁵²: round-to-nearest trick
+  const double kd = (x * kTwoOverPi + kRound) - kRound;
+  const double r = ((x - kd * kPio2_1) - kd * kPio2_2) - kd * kPio2_3;
+  const double z = r * r;
+  // fdlibm __kernel_sin / __kernel_cos coefficients (Sun Microsystems, freely distributable).
+  const double sp = r + r * z *
+                            (-1.66666666666666324348e-01 +
+                             z * (8.33333333332248946124e-03 +
+                                  z * (-1.98412698298579493134e-04 +
+                                       z * (2.75573137070700676789e-06 +
+                                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const double cp = 1.0 - 0.5 * z +
+                    z * z *
+                        (4.16666666666666019037e-02 +
+                         z * (-1.38888888888741095749e-03 +
+                              z * (2.48015872894767294178e-05 +
+                                   z * (-2.75573143513906633035e-07 +
+                                        z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  switch (static_cast<long long>(kd) & 3) {
+    case 0: s = sp; c = cp; break;
+    case 1: s = cp; c = -sp; break;
+    case 2: s = -sp; c = -cp; break;
+    default: s = -cp; c = sp; break;
+  }
+}
+
+}  // namespace quadlab::sim

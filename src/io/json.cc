@@ -73,7 +73,10 @@ Json read_json_file(const std::string& path) {
     ss << in.rdbuf();
     text = ss.str();
   }
-  const std::string name = path == "-" ? "<stdin>" : path;
+  return parse_json_text(text, path == "-" ? "<stdin>" : path);
+}
+
+Json parse_json_text(const std::string& text, const std::string& name) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(fmt::format("{}: the file is empty (expected a JSON object)", name));
   }

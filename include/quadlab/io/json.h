@@ -20,6 +20,12 @@ using Json = nlohmann::json;
 /// Throws InputError naming the file (and line:column for a syntax error).
 Json read_json_file(const std::string& path);
 
+/// Parses the JSON document `text` held in memory; `name` stands for the file name in messages.
+/// Same checks and messages as read_json_file (which is built on it): InputError
+/// "NAME: the file is empty ..." for blank text, "NAME:LINE:COL: invalid JSON: ..." on a syntax
+/// error, "NAME: invalid JSON: ... (numbers must be finite)" on a number overflow.
+Json parse_json_text(const std::string& text, const std::string& name);
+
 /// Parses `text` as inline JSON if it starts like JSON ('[', '{', a digit, '-', '.'),
 /// otherwise reads it as a file name. `what` names the option in error messages.
 Json parse_json_or_file(const std::string& text, const std::string& what);

@@ -78,3 +78,6 @@ endif()
 if(QUADLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Firmware generator, AVR build tests and the processor-in-the-loop harness (issue 7).
+include(firmware/firmware.cmake)

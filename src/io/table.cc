@@ -562,6 +562,17 @@ struct TableStream::Impl {
                                          source));
     }
 
+    // The whole file is one line with '\r' inside: classic Mac OS line ends.
+    if (pending.size() == 1) {
+      const Pending& p = pending.front();
+      if (!p.overlong && p.unterminated && p.text.find('\r') != std::string::npos) {
+        throw InputError(fmt::format(
+            "{}:{}: the line contains a carriage return (\\r) that does not end it: bare CR "
+            "line ends (classic Mac OS) are not supported; convert the file to LF or CRLF",
+            source, p.number));
+      }
+    }
+
     // Delimiter.
     if (options.delimiter != 0) {
       delim = options.delimiter == ' ' ? 0 : options.delimiter;

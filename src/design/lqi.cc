@@ -53,7 +53,7 @@ DiscreteCost discretize_cost(const Eigen::Ref<const Matrix>& A, const Eigen::Ref
   const Matrix E = lti::expm(M * Ts);
   const Matrix Phi = E.bottomRightCorner(k, k);
   Matrix Wd = Phi.transpose() * E.topRightCorner(k, k);
-  Wd = 0.5 * (Wd + Wd.transpose());
+  Wd = (0.5 * (Wd + Wd.transpose())).eval();
   return DiscreteCost{Wd.topLeftCorner(n, n), Wd.bottomRightCorner(m, m), Wd.topRightCorner(n, m)};
 }
 

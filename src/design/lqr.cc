@@ -135,6 +135,7 @@ LqrResult regulate(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Mat
   } else {
     const Matrix Tc = T.leftCols(nc);
     res.S = Tc * S11 * Tc.transpose();
+    res.S = (0.5 * (res.S + res.S.transpose())).eval();
     res.cost_on_controllable_subspace_only = true;
     res.warnings.push_back(
         "the uncontrollable modes are not strictly stable, so the cost of an initial state that "

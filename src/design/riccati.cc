@@ -51,9 +51,9 @@ Reduced validate_and_reduce(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<
   const Matrix RinvBt = r.Rllt.solve(B.transpose());
   r.Abar = A - B * RinvNt;
   r.Qbar = 0.5 * (Q + Q.transpose()) - r.N * RinvNt;
-  r.Qbar = 0.5 * (r.Qbar + r.Qbar.transpose());
+  r.Qbar = (0.5 * (r.Qbar + r.Qbar.transpose())).eval();
   r.G = B * RinvBt;
-  r.G = 0.5 * (r.G + r.G.transpose());
+  r.G = (0.5 * (r.G + r.G.transpose())).eval();
   detail::require_positive_semidefinite(r.Qbar, N.size() ? "Q − N R⁻¹ Nᵀ" : "Q",
                                         o.definiteness_tol * 1e3);
   return r;
@@ -152,7 +152,7 @@ RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<c
   }
   const ComplexMatrix Xc = lu.solve(U21.transpose()).transpose();
   Matrix X = alpha * Xc.real();
-  X = 0.5 * (X + X.transpose());
+  X = (0.5 * (X + X.transpose())).eval();
 
   Matrix Res = care_residual_matrix(r, X);
   double rel = care_relative(r, X, Res);
@@ -218,8 +218,8 @@ RiccatiSolution solve_dare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<c
     Matrix Hn = Hk + Ak.transpose() * Hk * WA;
     Matrix Gn = Gk + Ak * WG * Ak.transpose();
     Ak = Ak * WA;
-    Hn = 0.5 * (Hn + Hn.transpose());
-    Gn = 0.5 * (Gn + Gn.transpose());
+    Hn = (0.5 * (Hn + Hn.transpose())).eval();
+    Gn = (0.5 * (Gn + Gn.transpose())).eval();
     if (!Hn.allFinite()) break;
     const double change = (Hn - Hk).norm();
     Hk = std::move(Hn);

@@ -89,6 +89,22 @@ p = [-13.333333 + 9.095842i; -13.333333 - 9.095842i];
 K = place(A, B, p);
 out.rig_place = struct('A', A, 'B', B, 'poles', [real(p) imag(p)], 'K', K);
 
+% ---- the 6-DOF attitude model (thesis 001, script in "Anexos"): not stabilizable ----
+% Octave's lqr refuses it; lqr(A - eps*I) is stabilizable and its gain tends to the unique
+% optimal gain linearly in eps. Richardson extrapolation of eps = 1e-3 and 1e-4 removes the
+% first-order term (remaining error O(1e-7) relative).
+g = 9.81; Ixx = 0.01683; Iyy = 0.01638; Izz = 0.02834; Jr = 5e-5; om = 250;
+A = zeros(11); A(1,4) = -g; A(2,3) = g; A(3,6) = 1; A(4,7) = 1; A(5,8) = 1;
+A(6,7) = -Jr*om/Ixx; A(7,6) = Jr*om/Iyy; A(9,3) = -1; A(10,4) = -1; A(11,5) = -1;
+B = zeros(11,3); B(6,1) = 1/Ixx; B(7,2) = 1/Iyy; B(8,3) = 1/Izz;
+Q = diag([1/(10/3.6)^2 1/(10/3.6)^2 1/(pi*10/180)^2 1/(pi*10/180)^2 1/(pi*360/180)^2 ...
+          1/(pi)^2 1/(pi)^2 1/(pi)^2 1/(pi*10*0.1/180)^2 1/(pi*10*0.1/180)^2 1/(pi*360*0.1/180)^2]);
+R = diag([1/(2^2) 1/(10^2) 1/(1^2)]);
+K3 = lqr(A - 1e-3 * eye(11), B, Q, R);
+K4 = lqr(A - 1e-4 * eye(11), B, Q, R);
+out.attitude_limit = struct('A', A, 'B', B, 'Q', Q, 'R', R, 'K_eps_1e-3', K3, 'K_eps_1e-4', K4, ...
+                            'K_extrapolated', (10 * K4 - K3) / 9);
+
 txt = jsonencode(out);
 fid = fopen(fullfile(fileparts(mfilename('fullpath')), 'design_golden.json'), 'w');
 fputs(fid, txt); fputs(fid, "\n");

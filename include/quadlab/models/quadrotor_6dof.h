@@ -34,6 +34,12 @@
 #include <cmath>
 #include <string>
 
+#if defined(__GNUC__)
+#define QUADLAB_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define QUADLAB_ALWAYS_INLINE inline
+#endif
+
 namespace quadlab::models {
 
 /// Positions of the entries of the 12-state vector (eq. 3.1). Use as `x[kPhi]`.
@@ -117,9 +123,10 @@ AttitudeTrig<S> attitude_trig(const S& phi, const S& theta, const S& psi) {
 
 /// ẋ = f(x, u) of eq. 2.33 with precomputed trigonometric values (`trig` must be those of
 /// x[kPhi], x[kTheta], x[kPsi]). Sizes fixed: x 12, u 4. Units as in the file comment.
+/// Always inlined (GCC/Clang): it is the innermost call of every simulator stage.
 template <class S>
-State6T<S> quadrotor_derivative(const QuadrotorParams& P, const State6T<S>& x,
-                                const Input6T<S>& u, const AttitudeTrig<S>& t) {
+QUADLAB_ALWAYS_INLINE State6T<S> quadrotor_derivative(const QuadrotorParams& P, const State6T<S>& x,
+                                                      const Input6T<S>& u, const AttitudeTrig<S>& t) {
   State6T<S> dx;
   const S thrust_per_mass = u[kU1] / P.mass_kg;
   dx[kX] = x[kVx];

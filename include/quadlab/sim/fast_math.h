@@ -13,6 +13,10 @@
 
 namespace quadlab::sim {
 
+#if defined(__GNUC__)
+#define QUADLAB_SIM_VECTOR_TRIG 1
+#endif
+
 /// Sets s = sin(x), c = cos(x) (see the file comment for accuracy).
 inline void sincos_fast(double x, double& s, double& c) {
   if (!(std::abs(x) < 1e5)) {
@@ -20,33 +24,57 @@ inline void sincos_fast(double x, double& s, double& c) {
     c = std::cos(x);
     return;
   }
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPio2_1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
-  constexpr double kPio2_2 = 6.07710050630396597660e-11;   // next 33 bits
-  constexpr double kPio2_3 = 2.02226624879595063154e-21;   // the rest
-  constexpr double kRound = 6755399441055744.0;            // 1.5·2⁵²: round-to-nearest trick
-  const double kd = (x * kTwoOverPi + kRound) - kRound;
-  const double r = ((x - kd * kPio2_1) - kd * kPio2_2) - kd * kPio2_3;
+  constexpr double kPiOver4 = 7.85398163397448278999e-01;
+  long long quadrant = 0;
+  double r = x;
+  if (!(std::abs(x) <= kPiOver4)) {  // attitude angles usually skip the reduction
+    constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+    constexpr double kPio2_1 = 1.57079632673412561417e+00;  // first 33 bits of π/2
+    constexpr double kPio2_2 = 6.07710050630396597660e-11;  // next 33 bits
+    constexpr double kPio2_3 = 2.02226624879595063154e-21;  // the rest
+    constexpr double kRound = 6755399441055744.0;           // 1.5·2⁵²: round-to-nearest trick
+    const double kd = (x * kTwoOverPi + kRound) - kRound;
+    r = ((x - kd * kPio2_1) - kd * kPio2_2) - kd * kPio2_3;
+    quadrant = static_cast<long long>(kd) & 3;
+  }
   const double z = r * r;
-  // fdlibm __kernel_sin / __kernel_cos coefficients (Sun Microsystems, freely distributable).
-  const double sp = r + r * z *
-                            (-1.66666666666666324348e-01 +
-                             z * (8.33333333332248946124e-03 +
-                                  z * (-1.98412698298579493134e-04 +
-                                       z * (2.75573137070700676789e-06 +
-                                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double cp = 1.0 - 0.5 * z +
-                    z * z *
-                        (4.16666666666666019037e-02 +
-                         z * (-1.38888888888741095749e-03 +
-                              z * (2.48015872894767294178e-05 +
-                                   z * (-2.75573143513906633035e-07 +
-                                        z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  switch (static_cast<long long>(kd) & 3) {
-    case 0: s = sp; c = cp; break;
-    case 1: s = cp; c = -sp; break;
-    case 2: s = -sp; c = -cp; break;
-    default: s = -cp; c = sp; break;
+  // fdlibm __kernel_sin / __kernel_cos coefficients (Sun Microsystems, freely distributable):
+  //   sin r = r + r·z·(S1 + z·(S2 + … + z·S6)),  cos r = 1 − z/2 + z²·(C1 + z·(C2 + … + z·C6)).
+  double ps, pc;
+#ifdef QUADLAB_SIM_VECTOR_TRIG
+  // Both polynomials at once in one 2-lane vector (SSE2 on x86-64): same IEEE operations, half
+  // the instructions.
+  typedef double v2d __attribute__((vector_size(16)));
+  const v2d zz = {z, z};
+  v2d p = v2d{1.58969099521155010221e-10, -1.13596475577881948265e-11};
+  p = p * zz + v2d{-2.50507602534068634195e-08, 2.08757232129817482790e-09};
+  p = p * zz + v2d{2.75573137070700676789e-06, -2.75573143513906633035e-07};
+  p = p * zz + v2d{-1.98412698298579493134e-04, 2.48015872894767294178e-05};
+  p = p * zz + v2d{8.33333333332248946124e-03, -1.38888888888741095749e-03};
+  p = p * zz + v2d{-1.66666666666666324348e-01, 4.16666666666666019037e-02};
+  const v2d q = v2d{r * z, z * z} * p + v2d{r, 1.0 - 0.5 * z};
+  ps = q[0];
+  pc = q[1];
+#else
+  ps = r + r * z *
+               (-1.66666666666666324348e-01 +
+                z * (8.33333333332248946124e-03 +
+                     z * (-1.98412698298579493134e-04 +
+                          z * (2.75573137070700676789e-06 +
+                               z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  pc = (1.0 - 0.5 * z) +
+       z * z *
+           (4.16666666666666019037e-02 +
+            z * (-1.38888888888741095749e-03 +
+                 z * (2.48015872894767294178e-05 +
+                      z * (-2.75573143513906633035e-07 +
+                           z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+#endif
+  switch (quadrant) {
+    case 0: s = ps; c = pc; break;
+    case 1: s = pc; c = -ps; break;
+    case 2: s = -ps; c = -pc; break;
+    default: s = -pc; c = ps; break;
   }
 }
 

@@ -22,3 +22,8 @@ for sys in "$here"/examples/systems/*.json; do
   run "systems/$name.poles" lti poles --in "$sys"
   run "systems/$name.ctrb" lti ctrb --in "$sys"
 done
+
+# Last: the index page linking every OUT/*/report.html written above (report_commands.cc).
+echo "quadlab: report index"
+"$bin" report index --out "$out" > /dev/null
+echo "  wrote $out/index.html"

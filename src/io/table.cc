@@ -769,20 +769,39 @@ StreamSummary for_each_row(const std::string& path, const TableReadOptions& opti
 
 namespace {
 
+// Rows are gathered in fixed-size row-major blocks (no reallocation copies of a growing
+// buffer, which dominated the time on 100 MB files) and copied once into the column-major matrix.
 Table collect(TableStream& s) {
+  constexpr std::size_t kBlockRows = 8192;
   Table t;
   t.source = s.source();
   t.names = s.names();
   const std::size_t n = s.columns();
-  std::vector<double> values;
+  std::vector<std::vector<double>> blocks;
+  std::vector<std::vector<std::size_t>> lines;
+  std::size_t rows = 0;
   while (s.next()) {
+    if (rows % kBlockRows == 0) {
+      blocks.emplace_back().reserve(kBlockRows * n);
+      lines.emplace_back().reserve(kBlockRows);
+    }
     const auto r = s.row();
-    values.insert(values.end(), r.begin(), r.end());
-    t.line_of_row.push_back(s.line());
+    blocks.back().insert(blocks.back().end(), r.begin(), r.end());
+    lines.back().push_back(s.line());
+    ++rows;
   }
-  const auto rows = static_cast<Eigen::Index>(t.line_of_row.size());
-  t.data = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      values.data(), rows, static_cast<Eigen::Index>(n));
+  t.data.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(n));
+  t.line_of_row.reserve(rows);
+  Eigen::Index r0 = 0;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const auto m = static_cast<Eigen::Index>(lines[b].size());
+    t.data.middleRows(r0, m) =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            blocks[b].data(), m, static_cast<Eigen::Index>(n));
+    t.line_of_row.insert(t.line_of_row.end(), lines[b].begin(), lines[b].end());
+    r0 += m;
+    std::vector<double>().swap(blocks[b]);
+  }
   t.warnings = s.warnings();
   t.skipped_lines = s.skipped_lines();
   return t;

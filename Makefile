@@ -4,7 +4,7 @@
 PRESET ?= release
 BIN := build/$(PRESET)/bin/quadlab
 
-.PHONY: all deps build test run bench clean
+.PHONY: all deps build test run bench fuzz clean
 
 all: build
 
@@ -23,6 +23,12 @@ run: build
 
 bench: build
 	@for b in build/$(PRESET)/bench/*_bench; do echo "== $$b"; $$b; done
+
+# libFuzzer targets (fuzz/), built with clang in build/fuzz; each runs FUZZ_SECONDS.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash scripts/install-deps.sh --fuzz
+	@bash fuzz/run.sh $(FUZZ_SECONDS)
 
 clean:
 	rm -rf build out

@@ -3,6 +3,7 @@
 # Idempotent: a second run installs nothing and does not touch the network.
 #   scripts/install-deps.sh            build + test dependencies
 #   scripts/install-deps.sh --golden   also Octave/scipy, used only to regenerate golden values
+#   scripts/install-deps.sh --fuzz     also clang/libFuzzer, used only by make fuzz
 set -euo pipefail
 
 packages=(
@@ -18,6 +19,11 @@ packages=(
 )
 if [[ "${1:-}" == "--golden" ]]; then
   packages+=(octave octave-control python3-scipy python3-numpy)
+fi
+
+if [[ " $* " == *" --fuzz "* ]]; then
+  # make fuzz (fuzz/run.sh): clang++-14 with libFuzzer and its ASan/UBSan runtimes; not needed by make test
+  packages+=(clang-14 libclang-rt-14-dev)
 fi
 
 missing=()

@@ -1,0 +1,598 @@
+// The hover-6dof study (issue 5): loops, closed-loop simulation, scenarios, cascade, trajectories.
+#include "quadlab/studies/hover_6dof.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "quadlab/core/error.h"
+#include "quadlab/design/bryson.h"
+#include "quadlab/design/lqi.h"
+#include "quadlab/lti/analysis.h"
+#include "quadlab/lti/response.h"
+#include "quadlab/lti/step_info.h"
+#include "quadlab/sim/sampled_loop.h"
+
+namespace quadlab::studies {
+namespace {
+
+using namespace models;  // NOLINT: state index names
+using io::Json;
+
+// Loop state of the study simulator: 12 plant states, 6 controller integrators, 4 rotor speeds.
+constexpr int kDphi = 12, kDtheta = 13, kDpsi = 14, kDz = 15, kDx = 16, kDy = 17, kRotor = 18;
+constexpr int kSimStates = 22;
+using SimState = Eigen::Matrix<double, kSimStates, 1>;
+constexpr int kCascadeStates = 18;  // without rotor speeds
+
+struct Control {
+  Input6 u = Input6::Zero();             // applied input (no motor lag)
+  RotorSpeeds omega_cmd = RotorSpeeds::Zero();
+  double phi_c = 0, theta_c = 0;         // attitude references held over the step
+  bool saturated = false;
+};
+
+struct LoopModel {
+  const HoverLoopConfig& cfg;
+  Mixer mixer;
+  Linearization lin;
+  explicit LoopModel(const HoverLoopConfig& c) : cfg(c), mixer(c.params), lin(linearize_hover(c.params)) {}
+
+  Control control(const SimState& z, const HoverReferences& r) const {
+    Control c;
+    const HoverGains& g = cfg.gains;
+    if (cfg.xy_loop) {
+      Eigen::Matrix<double, 6, 1> e;
+      e << z[kX], z[kY], z[kVx], z[kVy], z[kDx], z[kDy];
+      const Eigen::Vector2d a = -g.K_xy * e;
+      c.phi_c = a[0];
+      c.theta_c = a[1];
+    } else {
+      c.phi_c = r.phi;
+      c.theta_c = r.theta;
+    }
+    Eigen::Matrix<double, 11, 1> ea;
+    ea << z[kVx], z[kVy], z[kPhi], z[kTheta], z[kPsi], z[kP], z[kQ], z[kR], z[kDphi], z[kDtheta], z[kDpsi];
+    const Eigen::Vector3d m = -g.K_att * ea;
+    const Eigen::Vector3d ez(z[kZ], z[kVz], z[kDz]);
+    const double du1 = -(g.K_alt * ez)(0, 0);
+    c.u << cfg.params.hover_thrust_N() + du1, m[0], m[1], m[2];
+    if (cfg.plant == PlantKind::kNonlinear && (cfg.saturate || cfg.motor_lag.enabled())) {
+      const RotorLimits limits = cfg.saturate ? cfg.rotor_limits : RotorLimits{};
+      const Allocation a = mixer.allocate(c.u, limits);
+      c.omega_cmd = a.rotor_speeds_rad_s;
+      c.u = a.achieved;
+      c.saturated = a.saturated && cfg.saturate;
+    }
+    return c;
+  }
+
+  SimState derivative(const SimState& z, const Control& c, const HoverReferences& r) const {
+    SimState dz = SimState::Zero();
+    const State6 x = z.head<12>();
+    Input6 u = c.u;
+    if (cfg.plant == PlantKind::kNonlinear && cfg.motor_lag.enabled()) {
+      const RotorSpeeds w = z.segment<4>(kRotor);
+      u = mixer.mix(w);
+      dz.segment<4>(kRotor) = cfg.motor_lag.derivative(w, c.omega_cmd);
+    }
+    if (cfg.plant == PlantKind::kNonlinear) {
+      dz.head<12>() = quadrotor_derivative<double>(cfg.params, x, u);
+    } else {
+      dz.head<12>() = lin.A * x + lin.B * (u - lin.trim.u);
+    }
+    dz[kDphi] = c.phi_c - z[kPhi];
+    dz[kDtheta] = c.theta_c - z[kTheta];
+    dz[kDpsi] = r.psi - z[kPsi];
+    dz[kDz] = r.z - z[kZ];
+    dz[kDx] = r.x - z[kX];
+    dz[kDy] = r.y - z[kY];
+    return dz;
+  }
+};
+
+Json opt(const std::optional<double>& v) { return v ? io::number_or_null(*v) : Json(nullptr); }
+
+struct ThesisValue {
+  double value;
+  int decimals;  // printed decimals: reproduced if |computed − value| ≤ 10^−decimals (truncation)
+};
+Json thesis_json(const ThesisValue& t) { return t.value; }
+bool reproduced(const std::optional<double>& c, const ThesisValue& t) {
+  return c && std::abs(*c - t.value) <= std::pow(10.0, -t.decimals) + 1e-12;
+}
+
+// Table 4.2 (delay, rise 0–100 %, peak time, overshoot %, settling 2 %), 4.3, 4.4, per channel.
+const ThesisValue kTable42[6][5] = {
+    {{0.65, 2}, {1.02, 2}, {1.30, 2}, {3.38, 2}, {1.55, 2}}, {{0.66, 2}, {1.03, 2}, {1.33, 2}, {3.28, 2}, {1.54, 2}},
+    {{1.16, 2}, {1.72, 2}, {2.32, 2}, {4.76, 2}, {3.14, 2}}, {{0.54, 2}, {0.8, 1}, {1.07, 2}, {4.24, 2}, {1.45, 2}},
+    {{0.54, 2}, {0.8, 1}, {1.07, 2}, {4.26, 2}, {1.46, 2}},  {{0.67, 2}, {1.06, 2}, {1.35, 2}, {4.92, 2}, {3.02, 2}}};
+const ThesisValue kTable43[6] = {{0.21, 2}, {0.19, 2}, {0.72, 2}, {0.34, 2}, {0.34, 2}, {0.45, 2}};
+const ThesisValue kTable44[6][2] = {{{0.68, 2}, {0.21, 2}}, {{0.72, 2}, {0.21, 2}}, {{0.1, 1}, {0.76, 2}},
+                                    {{0.55, 2}, {0.32, 2}}, {{0.55, 2}, {0.31, 2}}, {{0.37, 2}, {0.54, 2}}};
+
+struct SineFit {
+  double amplitude_ratio, phase_lag;
+};
+// Least-squares y ≈ a sin ωt + b cos ωt + c over t ≥ t_from; y = A sin(ωt − φ) ⇒ A = hypot(a, b),
+// φ = atan2(−b, a). Input amplitude `amp`.
+SineFit fit_sine(const Vector& t, const Vector& y, double omega, double t_from, double amp) {
+  std::vector<Eigen::Index> idx;
+  for (Eigen::Index i = 0; i < t.size(); ++i)
+    if (t[i] >= t_from) idx.push_back(i);
+  Matrix M(idx.size(), 3);
+  Vector b(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    M(k, 0) = std::sin(omega * t[idx[k]]);
+    M(k, 1) = std::cos(omega * t[idx[k]]);
+    M(k, 2) = 1.0;
+    b[k] = y[idx[k]];
+  }
+  const Vector c = M.colPivHouseholderQr().solve(b);
+  return {std::hypot(c[0], c[1]) / amp, std::atan2(-c[1], c[0])};
+}
+
+// Where a channel lives in the thesis loops: loop (0 att, 1 alt, 2 xy), reference input, output.
+struct ChannelMap {
+  int loop, input, output;
+};
+ChannelMap channel_map(Channel c) {
+  switch (c) {
+    case Channel::kPhi: return {0, 0, 0};
+    case Channel::kTheta: return {0, 1, 1};
+    case Channel::kPsi: return {0, 2, 2};
+    case Channel::kX: return {2, 0, 0};
+    case Channel::kY: return {2, 1, 1};
+    case Channel::kZ: return {1, 0, 0};
+  }
+  return {0, 0, 0};
+}
+int state_of(Channel c) {
+  static const int s[] = {kPhi, kTheta, kPsi, kX, kY, kZ};
+  return s[static_cast<int>(c)];
+}
+bool is_angle(Channel c) { return c == Channel::kPhi || c == Channel::kTheta || c == Channel::kPsi; }
+
+enum class Shape { kStep, kRamp, kSine };
+double shape_value(Shape s, double t, double omega) {
+  switch (s) {
+    case Shape::kStep: return 1.0;
+    case Shape::kRamp: return t;
+    case Shape::kSine: return std::sin(omega * t);
+  }
+  return 0.0;
+}
+
+HoverReferences channel_reference(Channel c, double v) {
+  HoverReferences r;
+  switch (c) {
+    case Channel::kPhi: r.phi = v; break;
+    case Channel::kTheta: r.theta = v; break;
+    case Channel::kPsi: r.psi = v; break;
+    case Channel::kX: r.x = v; break;
+    case Channel::kY: r.y = v; break;
+    case Channel::kZ: r.z = v; break;
+  }
+  return r;
+}
+
+Json step_json(const lti::StepInfo& s) {
+  return Json{{"DelayTime", opt(s.delay_time_s)},   {"RiseTime0to100", opt(s.rise_time_0to100_s)},
+              {"RiseTime", opt(s.rise_time_s)},     {"PeakTime", opt(s.peak_time_s)},
+              {"Overshoot", opt(s.overshoot_percent)}, {"SettlingTime", opt(s.settling_time_s)},
+              {"notes", s.notes}};
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+ThesisLoops design_thesis_loops(const QuadrotorParams& P, const BrysonSpec& attitude, const BrysonSpec& altitude,
+                                const BrysonSpec& xy) {
+  const HoverSubsystems sub = hover_subsystems(P);
+  const auto make = [](const lti::StateSpace& plant, const BrysonSpec& b) {
+    const auto w = design::bryson(b.max_states, b.max_inputs);
+    const design::LqiResult r = design::lqi(plant, w.Q, w.R);
+    const Eigen::Index n = plant.nx(), p = plant.ny();
+    const Matrix Acl = r.augmented.A() - r.augmented.B() * r.K;
+    Matrix Br = Matrix::Zero(n + p, p);
+    Br.bottomRows(p) = Matrix::Identity(p, p);
+    Matrix Ccl = Matrix::Zero(p, n + p);
+    Ccl.leftCols(n) = plant.C();
+    return LoopDesign{r.K, r.lqr.poles, r.lqr.warnings, lti::StateSpace(Acl, Br, Ccl, Matrix::Zero(p, p))};
+  };
+  return {make(sub.attitude, attitude), make(sub.altitude, altitude), make(sub.xy, xy)};
+}
+
+HoverRun simulate_hover_loop(const HoverLoopConfig& cfg, const std::function<HoverReferences(double)>& refs,
+                             long steps, long record_every) {
+  if (record_every < 1) record_every = 1;
+  const LoopModel model(cfg);
+  SimState z = SimState::Zero();
+  z.segment<4>(kRotor).setConstant(cfg.params.hover_rotor_speed_rad_s());
+  HoverRun run;
+  const long n = steps / record_every + 1;
+  run.t.resize(n);
+  run.states.resize(12, n);
+  run.t[0] = 0.0;
+  run.states.col(0) = z.head<12>();
+  long col = 1;
+  bool saturated = false;
+  const auto control = [&](double t, const SimState& s) {
+    Control c = model.control(s, refs(t));
+    saturated = saturated || c.saturated;
+    return c;
+  };
+  const auto f = [&](double tau, const SimState& s, const Control& c) { return model.derivative(s, c, refs(tau)); };
+  const auto observe = [&](long k, double t, const SimState& s, const Control&) {
+    if (k % record_every == 0 && col < n) {
+      run.t[col] = t;
+      run.states.col(col) = s.head<12>();
+      ++col;
+    }
+  };
+  sim::run_sampled_loop(f, control, observe, z, cfg.dt_s, 0, steps);
+  run.saturated = saturated;
+  run.finite = run.states.allFinite();
+  return run;
+}
+
+Matrix cascade_closed_loop_matrix(const QuadrotorParams& P, const HoverGains& g) {
+  HoverLoopConfig cfg;
+  cfg.params = P;
+  cfg.gains = g;
+  cfg.plant = PlantKind::kLinear;
+  cfg.xy_loop = true;
+  const LoopModel model(cfg);
+  Matrix A(kCascadeStates, kCascadeStates);
+  const HoverReferences zero;
+  for (int j = 0; j < kCascadeStates; ++j) {
+    SimState z = SimState::Zero();
+    z[j] = 1.0;
+    A.col(j) = model.derivative(z, model.control(z, zero), zero).head<kCascadeStates>();
+  }
+  return A;
+}
+
+double bandwidth_rad_s(const lti::StateSpace& sys, Eigen::Index input, Eigen::Index output) {
+  const Eigen::Index n = sys.nx();
+  const auto gain = [&](double w) {
+    const Eigen::MatrixXcd M = Complex(0, w) * Eigen::MatrixXcd::Identity(n, n) - sys.A().cast<Complex>();
+    const Eigen::VectorXcd x = M.partialPivLu().solve(sys.B().col(input).cast<Complex>());
+    return std::abs((sys.C().row(output).cast<Complex>() * x)(0, 0));
+  };
+  const double g0 = gain(1e-6);
+  const double target = g0 / std::sqrt(2.0);
+  double lo = 1e-6, hi = -1;
+  for (double w = 1e-3; w < 1e5; w *= 1.05) {
+    if (gain(w) < target) {
+      hi = w;
+      break;
+    }
+    lo = w;
+  }
+  if (hi < 0) throw NumericalError("bandwidth: the response does not fall 3 dB below 1e5 rad/s");
+  for (int i = 0; i < 60; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (gain(mid) < target ? hi : lo) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+CascadeDesign design_cascade(const QuadrotorParams& P, const ThesisLoops& loops, const BrysonSpec& xy, double ratio) {
+  CascadeDesign d;
+  d.inner_bandwidth_rad_s = bandwidth_rad_s(loops.attitude.closed_loop, 0, 0);
+  const double target = d.inner_bandwidth_rad_s / ratio;
+  const HoverSubsystems sub = hover_subsystems(P);
+  const auto w = design::bryson(xy.max_states, xy.max_inputs);
+  const auto outer = [&](double log_rho, Matrix* K) {
+    const design::LqiResult r = design::lqi(sub.xy, w.Q, w.R * std::pow(10.0, log_rho));
+    if (K) *K = r.K;
+    const Matrix Acl = r.augmented.A() - r.augmented.B() * r.K;
+    Matrix Br = Matrix::Zero(6, 2);
+    Br.bottomRows(2) = Matrix::Identity(2, 2);
+    Matrix C = Matrix::Zero(2, 6);
+    C(0, 0) = C(1, 1) = 1;
+    return bandwidth_rad_s(lti::StateSpace(Acl, Br, C, Matrix::Zero(2, 2)), 0, 0);
+  };
+  double lo = -6, hi = 12;  // log10 ρ; bandwidth falls as ρ grows
+  if (outer(lo, nullptr) < target) lo = hi = -6;
+  for (int i = 0; i < 50 && hi - lo > 1e-6; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (outer(mid, nullptr) > target ? lo : hi) = mid;
+  }
+  d.rho = std::pow(10.0, hi);
+  d.outer_bandwidth_rad_s = outer(hi, &d.K_xy);
+  HoverGains g = loops.gains();
+  g.K_xy = d.K_xy;
+  d.poles = lti::sorted_eigenvalues(cascade_closed_loop_matrix(P, g));
+  d.stable = d.poles.real().maxCoeff() < -1e-9;
+  return d;
+}
+
+// ------------------------------------------------------------------------------------------
+StudyOutput run_hover_6dof(const io::ConfigNode& root) {
+  const Hover6dofStudy s = load_hover_6dof(root);
+  const QuadrotorParams& P = s.vehicle;
+  StudyOutput out;
+  Json& R = out.results;
+  R["study"] = "hover-6dof";
+  R["units"] = "SI: m, s, rad, N, N·m; z down (NED)";
+
+  // Linearization.
+  const Linearization lin = linearize_hover(P);
+  Json tfs = Json::array();
+  for (const auto& tf : open_loop_transfer_functions(P)) tfs.push_back({{"output", tf.output}, {"input", tf.input}, {"gain_over_s2", tf.gain}});
+  R["linearization"] = {{"A", io::matrix_to_json(lin.A)},
+                        {"B", io::matrix_to_json(lin.B)},
+                        {"trim_input", io::vector_to_json(lin.trim.u)},
+                        {"equilibrium_residual", lin.equilibrium_residual},
+                        {"controllability_rank", lin.controllability_rank},
+                        {"transfer_functions", tfs},
+                        {"hover_rotor_speed_rad_s", P.hover_rotor_speed_rad_s()}};
+
+  // Loops.
+  const ThesisLoops loops = design_thesis_loops(P, s.attitude, s.altitude, s.xy);
+  const auto loop_json = [](const LoopDesign& l) {
+    return Json{{"K", io::matrix_to_json(l.K)}, {"poles", io::complex_to_json(l.poles)}, {"warnings", l.warnings}};
+  };
+  R["loops"] = {{"attitude", loop_json(loops.attitude)}, {"altitude", loop_json(loops.altitude)}, {"xy", loop_json(loops.xy)}};
+  const LoopDesign* loop_of[3] = {&loops.attitude, &loops.altitude, &loops.xy};
+
+  // Cascade: the thesis's loops in cascade, and the redesign.
+  const Matrix A_thesis_cascade = cascade_closed_loop_matrix(P, loops.gains());
+  const ComplexVector thesis_poles = lti::sorted_eigenvalues(A_thesis_cascade);
+  const CascadeDesign cd = design_cascade(P, loops, s.xy, s.cascade_bandwidth_ratio);
+  HoverGains cascade_gains = loops.gains();
+  cascade_gains.K_xy = cd.K_xy;
+
+  // Linear cascade step metrics for x, y (references x_r, y_r enter ḋx, ḋy: rows 16, 17).
+  Json cascade_metrics;
+  {
+    const Matrix Acl = cascade_closed_loop_matrix(P, cascade_gains);
+    Matrix Br = Matrix::Zero(kCascadeStates, 2);
+    Br(kDx, 0) = Br(kDy, 1) = 1.0;
+    Matrix C = Matrix::Zero(2, kCascadeStates);
+    C(0, kX) = C(1, kY) = 1.0;
+    const lti::StateSpace cl(Acl, Br, C, Matrix::Zero(2, 2));
+    if (cd.stable) {
+      cascade_metrics["x"] = step_json(lti::step_info(cl, 0, 0));
+      cascade_metrics["y"] = step_json(lti::step_info(cl, 1, 1));
+    }
+  }
+  R["cascade"] = {{"thesis_poles", io::complex_to_json(thesis_poles)},
+                  {"stable", thesis_poles.real().maxCoeff() < 0},
+                  {"explanation", "the thesis's XY loop (poles near −562) is faster than the attitude loop it "
+                                  "commands, so fed in cascade the loops are unstable"},
+                  {"designed",
+                   {{"method", "time-scale separation: R_xy scaled by rho so that the x-reference bandwidth is the "
+                               "attitude (phi) bandwidth divided by bandwidth_ratio"},
+                    {"bandwidth_ratio", s.cascade_bandwidth_ratio},
+                    {"rho", cd.rho},
+                    {"inner_bandwidth_rad_s", cd.inner_bandwidth_rad_s},
+                    {"outer_bandwidth_rad_s", cd.outer_bandwidth_rad_s},
+                    {"K_xy", io::matrix_to_json(cd.K_xy)},
+                    {"poles", io::complex_to_json(cd.poles)},
+                    {"stable", cd.stable},
+                    {"step", cascade_metrics}}}};
+
+  // Nonlinear-plant closed loop used by the scenarios: thesis loops; x/y through the designed
+  // cascade (the thesis cascade is unstable).
+  const auto nl_config = [&](Channel c, PlantKind plant) {
+    HoverLoopConfig cfg;
+    cfg.params = P;
+    cfg.plant = plant;
+    cfg.dt_s = s.dt_s;
+    cfg.rotor_limits = s.rotor_limits;
+    cfg.motor_lag = s.motor_lag;
+    cfg.saturate = false;
+    cfg.xy_loop = c == Channel::kX || c == Channel::kY;
+    cfg.gains = cfg.xy_loop ? cascade_gains : loops.gains();
+    return cfg;
+  };
+  const auto nl_run = [&](Channel c, Shape shape, double amp, double duration, PlantKind plant) {
+    const long steps = std::lround(duration / s.dt_s);
+    const double w = s.sine_omega_rad_s;
+    const HoverRun run = simulate_hover_loop(
+        nl_config(c, plant), [&](double t) { return channel_reference(c, amp * shape_value(shape, t, w)); }, steps,
+        std::max(1L, std::lround(0.005 / s.dt_s)));
+    const Vector y = run.states.row(state_of(c)).transpose() / amp;
+    return std::make_pair(run, y);
+  };
+
+  // Scenarios.
+  Json step = Json::object(), ramp = Json::object(), sine = Json::object(), reqs = Json::array();
+  for (Channel c : s.channels) {
+    const int ci = static_cast<int>(c);
+    const ChannelMap m = channel_map(c);
+    const lti::StateSpace& cl = loop_of[m.loop]->closed_loop;
+    const double amp = is_angle(c) ? s.nonlinear_angle_amplitude_rad : s.nonlinear_position_amplitude_m;
+    const std::string name = to_string(c);
+
+    // Step: linear single loop (exact), nonlinear plant (normalized by the amplitude).
+    lti::StepInfoOptions so;
+    const lti::StepInfo lin_step = lti::step_info(cl, m.input, m.output, so);
+    Json js = step_json(lin_step);
+    const std::optional<double> computed[5] = {lin_step.delay_time_s, lin_step.rise_time_0to100_s,
+                                               lin_step.peak_time_s, lin_step.overshoot_percent,
+                                               lin_step.settling_time_s};
+    const char* keys[5] = {"DelayTime", "RiseTime0to100", "PeakTime", "Overshoot", "SettlingTime"};
+    Json th, rep;
+    for (int k = 0; k < 5; ++k) {
+      th[keys[k]] = thesis_json(kTable42[ci][k]);
+      rep[keys[k]] = reproduced(computed[k], kTable42[ci][k]);
+    }
+    js["thesis"] = th;
+    js["reproduced"] = rep;
+    const auto [nrun, ny] = nl_run(c, Shape::kStep, amp, s.step_duration_s, PlantKind::kNonlinear);
+    lti::DataStepInfoOptions dso;
+    dso.y_initial = 0.0;
+    dso.y_final = 1.0;
+    dso.step_time_s = 0.0;
+    std::optional<lti::StepInfo> nl_step;
+    if (nrun.finite) nl_step = lti::step_info(nrun.t, ny, dso);
+    js["nonlinear"] = nl_step ? step_json(*nl_step) : Json{{"diverged", true}};
+    js["nonlinear"]["amplitude"] = amp;
+    js["nonlinear"]["loop"] = (c == Channel::kX || c == Channel::kY) ? "designed cascade" : "thesis loops";
+    step[name] = js;
+
+    // Requirements (Table 3.1).
+    const auto req_row = [&](const std::string& plant, const lti::StepInfo& si) {
+      const std::optional<double> rise = s.rise_time_0to100 ? si.rise_time_0to100_s : si.rise_time_s;
+      const double os = si.overshoot_percent.value_or(0.0);
+      reqs.push_back({{"channel", name},
+                      {"plant", plant},
+                      {"overshoot", io::number_or_null(os)},
+                      {"rise_time", opt(rise)},
+                      {"max_overshoot", s.max_overshoot_percent[ci]},
+                      {"max_rise_time", s.max_rise_time_s[ci]},
+                      {"overshoot_ok", si.overshoot_percent.has_value() && os <= s.max_overshoot_percent[ci]},
+                      {"rise_ok", rise.has_value() && *rise <= s.max_rise_time_s[ci]}});
+    };
+    req_row("linear", lin_step);
+    if (nl_step) req_row("nonlinear", *nl_step);
+
+    // Ramp: linear single loop by lsim on a uniform grid; lag t − y(t).
+    {
+      const double dt = 1e-3;
+      const long n = std::lround(s.ramp_duration_s / dt) + 1;
+      const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
+      Matrix u = Matrix::Zero(cl.nu(), n);
+      u.row(m.input) = t.transpose();
+      const auto resp = lti::lsim(cl, u, t);
+      const long ia = std::lround(s.ramp_lag_time_s / dt);
+      const double lag_at = t[ia] - resp.y(m.output, ia);
+      const double lag_end = t[n - 1] - resp.y(m.output, n - 1);
+      const double rate = ia < n - 1 ? (lag_end - lag_at) / (t[n - 1] - t[ia]) : 0.0;
+      Json jr{{"lag", lag_at},
+              {"at_time", t[ia]},
+              {"lag_at_end", lag_end},
+              {"end_time", t[n - 1]},
+              {"lag_rate", rate},
+              {"constant", std::abs(rate) < 1e-6},
+              {"thesis", thesis_json(kTable43[ci])},
+              {"reproduced", reproduced(lag_at, kTable43[ci])}};
+      const auto [rrun, ry] = nl_run(c, Shape::kRamp, amp, s.ramp_duration_s, PlantKind::kNonlinear);
+      if (rrun.finite) {
+        const Eigen::Index j = std::min<Eigen::Index>(rrun.t.size() - 1,
+                                                     std::lround(s.ramp_lag_time_s / (rrun.t[1] - rrun.t[0])));
+        jr["nonlinear"] = {{"lag", rrun.t[j] - ry[j]}, {"at_time", rrun.t[j]}, {"slope", amp}};
+      } else {
+        jr["nonlinear"] = {{"diverged", true}};
+      }
+      ramp[name] = jr;
+    }
+
+    // Sine: lsim then a least-squares fit over the last 5 periods.
+    {
+      const double w = s.sine_omega_rad_s;
+      const double period = 2 * M_PI / w;
+      const double T = s.sine_periods * period;
+      const double dt = std::min(1e-3, period / 200.0);
+      const long n = std::lround(T / dt) + 1;
+      const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
+      Matrix u = Matrix::Zero(cl.nu(), n);
+      for (long k = 0; k < n; ++k) u(m.input, k) = std::sin(w * t[k]);
+      const auto resp = lti::lsim(cl, u, t);
+      const Vector y = resp.y.row(m.output).transpose();
+      const SineFit f = fit_sine(t, y, w, T - 5 * period, 1.0);
+      Json jsn{{"omega", w},
+               {"amplitude_ratio", f.amplitude_ratio},
+               {"phase_lag", f.phase_lag},
+               {"thesis", {{"amplitude_ratio", kTable44[ci][0].value}, {"phase_lag", kTable44[ci][1].value}}},
+               {"reproduced",
+                {{"amplitude_ratio", reproduced(f.amplitude_ratio, kTable44[ci][0])},
+                 {"phase_lag", reproduced(f.phase_lag, kTable44[ci][1])}}}};
+      const auto [srun, sy] = nl_run(c, Shape::kSine, amp, T, PlantKind::kNonlinear);
+      if (srun.finite) {
+        const SineFit g = fit_sine(srun.t, sy, w, T - 5 * period, 1.0);
+        jsn["nonlinear"] = {{"amplitude_ratio", g.amplitude_ratio}, {"phase_lag", g.phase_lag}, {"amplitude", amp}};
+      } else {
+        jsn["nonlinear"] = {{"diverged", true}};
+      }
+      sine[name] = jsn;
+    }
+  }
+  R["step"] = step;
+  R["ramp"] = ramp;
+  R["sine"] = sine;
+  R["requirements"] = reqs;
+
+  // Trajectories on the nonlinear plant with the designed cascade and rotor saturation.
+  Json traj = Json::object();
+  if (!cd.stable && !s.trajectories.empty()) {
+    throw NumericalError(fmt::format(
+        "the designed cascade is not stable (largest real part {}); raise cascade.bandwidth_ratio",
+        cd.poles.real().maxCoeff()));
+  }
+  for (sim::Trajectory tr : s.trajectories) {
+    const int ti = tr == sim::Trajectory::kCircle ? 0 : tr == sim::Trajectory::kHelix ? 1 : 2;
+    const double duration = s.trajectory_duration_s[ti];
+    HoverLoopConfig cfg;
+    cfg.params = P;
+    cfg.gains = cascade_gains;
+    cfg.plant = PlantKind::kNonlinear;
+    cfg.xy_loop = true;
+    cfg.saturate = s.saturate_rotors;
+    cfg.rotor_limits = s.rotor_limits;
+    cfg.motor_lag = s.motor_lag;
+    cfg.dt_s = s.dt_s;
+    const auto refs = [&](double t) {
+      const sim::PositionReference p = sim::trajectory_reference(tr, t, s.trajectory_options);
+      HoverReferences r;
+      r.x = p.position_m.x();
+      r.y = p.position_m.y();
+      r.z = p.position_m.z();
+      return r;
+    };
+    const long steps = std::lround(duration / s.dt_s);
+    const HoverRun run = simulate_hover_loop(cfg, refs, steps, s.trace_every);
+    Eigen::Vector3d sq = Eigen::Vector3d::Zero(), mx = Eigen::Vector3d::Zero();
+    std::string csv = "t_s,x_m,y_m,z_m,x_ref_m,y_ref_m,z_ref_m\n";
+    for (Eigen::Index k = 0; k < run.t.size(); ++k) {
+      const sim::PositionReference p = sim::trajectory_reference(tr, run.t[k], s.trajectory_options);
+      const Eigen::Vector3d pos = run.states.col(k).segment<3>(kX);
+      const Eigen::Vector3d e = pos - p.position_m;
+      sq += e.cwiseAbs2();
+      mx = mx.cwiseMax(e.cwiseAbs());
+      csv += fmt::format("{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", run.t[k], pos.x(), pos.y(), pos.z(),
+                         p.position_m.x(), p.position_m.y(), p.position_m.z());
+    }
+    const Eigen::Vector3d rms = (sq / static_cast<double>(run.t.size())).cwiseSqrt();
+    const std::string name = sim::to_string(tr);
+    out.files.emplace_back("trajectories/" + name + ".csv", csv);
+    traj[name] = {{"rms_error", {{"x", rms.x()}, {"y", rms.y()}, {"z", rms.z()}}},
+                  {"max_error", {{"x", mx.x()}, {"y", mx.y()}, {"z", mx.z()}}},
+                  {"duration_s", duration},
+                  {"samples", run.t.size()},
+                  {"sample_period_s", s.trace_every * s.dt_s},
+                  {"rotor_saturation", s.saturate_rotors},
+                  {"saturated", run.saturated},
+                  {"finite", run.finite},
+                  {"trace", "trajectories/" + name + ".csv"}};
+  }
+  R["trajectories"] = traj;
+
+  // Linearization validity: step of growing amplitude, linear vs nonlinear closed loop.
+  Json validity = Json::array();
+  const auto sweep = [&](Channel c, const std::vector<double>& amps, const char* unit) {
+    for (double a : amps) {
+      const auto [lrun, ly] = nl_run(c, Shape::kStep, a, s.step_duration_s, PlantKind::kLinear);
+      const auto [nrun, nyv] = nl_run(c, Shape::kStep, a, s.step_duration_s, PlantKind::kNonlinear);
+      const double err = nrun.finite ? (nyv - ly).cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+      validity.push_back({{"channel", to_string(c)},
+                          {"amplitude", a},
+                          {"unit", unit},
+                          {"max_error_normalized", io::number_or_null(err)},
+                          {"nonlinear_finite", nrun.finite}});
+    }
+  };
+  sweep(Channel::kPhi, s.validity_angles_rad, "rad");
+  sweep(Channel::kX, s.validity_positions_m, "m");
+  R["validity"] = validity;
+  return out;
+}
+
+}  // namespace quadlab::studies

@@ -26,14 +26,17 @@ Eigen::Vector2d StateFeedbackLaw::update(double r_deg, const models::RigMeasurem
 
 IntegralStateFeedbackLaw::IntegralStateFeedbackLaw(const Eigen::Matrix2d& K,
                                                    const Eigen::Vector2d& K_i,
-                                                   const Eigen::Vector2d& k_r, double base_us)
-    : K_(K), K_i_(K_i), k_r_(k_r), base_us_(base_us) {}
+                                                   const Eigen::Vector2d& k_r, double base_us,
+                                                   Eigen::Vector2d limits_us)
+    : K_(K), K_i_(K_i), k_r_(k_r), base_us_(base_us), limits_us_(limits_us) {}
 
 Eigen::Vector2d IntegralStateFeedbackLaw::update(double r_deg, const models::RigMeasurement& m,
                                                  double dt_s) {
   const Eigen::Vector2d x(m.angle_deg, m.rate_deg_s);
   const Eigen::Vector2d u = Eigen::Vector2d::Constant(base_us_) - K_ * x - K_i_ * z_ + k_r_ * r_deg;
-  z_ += dt_s * (r_deg - m.angle_deg);
+  const bool limited = limits_us_(0) < limits_us_(1);
+  const bool saturated = limited && ((u.array() < limits_us_(0)).any() || (u.array() > limits_us_(1)).any());
+  if (!saturated) z_ += dt_s * (r_deg - m.angle_deg);
   return u;
 }
 

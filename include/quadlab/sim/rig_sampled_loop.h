@@ -54,10 +54,13 @@ class StateFeedbackLaw final : public RigLaw {
 
 /// LQI in discrete time: z[k+1] = z[k] + Ts·(r − angle) (forward Euler),
 /// δ = base − K·[angle; rate] − K_i·z + k_r·r. K 2×2, K_i 2 [µs/(deg·s)], k_r 2 (may be 0).
+/// Anti-windup by conditional integration when `limits_us` = [min, max] is given (min < max):
+/// z is frozen while a channel's command is outside the limits.
 class IntegralStateFeedbackLaw final : public RigLaw {
  public:
   IntegralStateFeedbackLaw(const Eigen::Matrix2d& K, const Eigen::Vector2d& K_i,
-                           const Eigen::Vector2d& k_r, double base_us);
+                           const Eigen::Vector2d& k_r, double base_us,
+                           Eigen::Vector2d limits_us = Eigen::Vector2d(0.0, 0.0));
   void reset() override { z_ = 0.0; }
   Eigen::Vector2d update(double r_deg, const models::RigMeasurement& m, double dt_s) override;
 
@@ -65,6 +68,7 @@ class IntegralStateFeedbackLaw final : public RigLaw {
   Eigen::Matrix2d K_;
   Eigen::Vector2d K_i_, k_r_;
   double base_us_;
+  Eigen::Vector2d limits_us_;
   double z_ = 0.0;
 };
 

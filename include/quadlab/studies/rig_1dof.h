@@ -1,0 +1,131 @@
+// The 1-DOF rig study (thesis 000), end to end from one YAML file (examples/rig-1dof/study.yaml,
+// every field documented in docs/study-rig-1dof.md):
+//   1 identification of the two thrust curves, 2 inertia (eq. 2.29 or given), 3 the model (eq. 3.8)
+//   as published and physical, 4 design (specs → poles, redundant-input pole placement, type-1
+//   servo, step metrics), 5 discretization table with the thesis's error metric, 6 the embedded
+//   law generated from the design and the thesis's printed law, 7 sampled-data simulations of the
+//   rig with every effect switchable, 8 the experiment explained, 9 controllers compared on the
+//   same rig, 10 validation against a log (firmware serial format or CSV).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadlab/core/types.h"
+#include "quadlab/io/config.h"
+#include "quadlab/lti/c2d.h"
+#include "quadlab/models/rig_1dof.h"
+#include "quadlab/sim/rig_sampled_loop.h"
+#include "quadlab/studies/registry.h"
+
+namespace quadlab::studies {
+
+struct RigMotorData {
+  std::string name;  ///< "motor4" / "motor2"
+  std::string file;  ///< resolved path of the data file
+  std::string where; ///< "study.yaml:L:C" of the entry, for messages
+  Vector signal_us, thrust;             ///< as read
+  std::optional<Vector> sigma;          ///< per-point σ, same unit as thrust
+  std::string thrust_unit = "N";        ///< N, mN, g, gf
+};
+
+/// A law as the firmware runs it: δ = base − K·[angle; rate] + k_r·r (deg, deg/s, µs).
+struct RigFirmwareLaw {
+  std::string name;
+  std::string description;
+  Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d k_r = Eigen::Vector2d::Zero();
+  /// For a printed law: the design it was meant to implement (settling time [s], overshoot [%]).
+  std::optional<double> intended_settling_time_s;
+  std::optional<double> intended_overshoot_percent;
+};
+
+struct RigScenario {
+  std::string name;
+  sim::RigReference reference;
+  std::string reference_kind;  ///< "step", "impulse", "schedule"
+  double duration_s = 2.0;
+  std::vector<sim::TorquePulse> disturbances;
+};
+
+struct RigEffects {
+  bool affine_thrust = true, motor_lag = true, friction = true, pwm_quantization = true,
+       computation_delay = true, saturation = true, imu = true;
+};
+
+struct RigValidationLog {
+  std::string file;        ///< resolved path
+  std::string where;       ///< study file position of `validation.log`
+  bool synthetic = false;  ///< the study file says the log was made by the simulator
+  std::string format = "firmware";  ///< "firmware" (tab-separated, no header) or "csv"
+  // columns (name or 1-based number)
+  std::string time_column = "1", reference_column = "2", pwm4_column = "3", pwm2_column = "4",
+              rate_column = "5", angle_column = "6";
+  double max_gap_factor = 3.0;  ///< a time step above factor × median is a gap (InputError)
+};
+
+/// Parameters of the simulator that makes the shipped synthetic log (`quadlab rig-log`).
+struct RigSyntheticLogSpec {
+  unsigned seed = 7;
+  double inertia_scale = 1.1;   ///< the "real" rig differs from the model
+  double friction_N_m_s_per_rad = 0.004;
+  double duration_s = 60.0;
+  std::string law = "thesis_design";  ///< which law ran on the "rig"
+};
+
+struct Rig1DofStudy {
+  std::string source;  ///< study file
+  std::string title;
+  // rig
+  double body_mass_kg = 0, body_radius_m = 0, motor_mass_kg = 0;  // 0 if inertia given
+  bool inertia_given = false;
+  double inertia_kg_m2 = 0;
+  double arm_length_m = 0;
+  RigMotorData motor4, motor2;
+  // actuation
+  double base_signal_us = 1300, min_signal_us = 1200, max_signal_us = 1400;
+  // design
+  double settling_time_s = 0.3, overshoot_percent = 1.0;
+  // discretization
+  std::vector<double> sample_times_s;
+  std::vector<lti::Discretization> methods;
+  double discretization_step_deg = 25.0, discretization_horizon_s = 2.0,
+         continuous_grid_s = 0.001;
+  // controller
+  double controller_sample_time_s = 0.01;
+  std::vector<RigFirmwareLaw> printed_laws;
+  // simulation
+  double plant_step_s = 0.001;
+  RigEffects effects;
+  models::RigPlantOptions plant;
+  models::Mpu6050Options imu;
+  std::vector<RigScenario> scenarios;
+  // comparison
+  Matrix lqr_Q, lqr_R, lqi_Q, lqi_R;
+  double pid_kp = 3.5, pid_ki = 0.001, pid_kd = 2.3;
+  double comparison_step_deg = 25.0, comparison_duration_s = 5.0, comparison_step_time_s = 3.0;
+  // experiment (Quadro 7, practice)
+  double measured_settling_s = 1.36, measured_peak_time_s = 0.61, measured_overshoot_percent = 50.0456,
+         measured_offset_deg = 5.0, measured_fit_percent = 61.75;
+  // validation
+  std::optional<RigValidationLog> log;
+  RigSyntheticLogSpec synthetic;
+};
+
+/// Parses and validates the whole study file, reading the data files it names (paths relative to
+/// the study file). Throws InputError "FILE:LINE:COL: field ..." on any problem.
+Rig1DofStudy load_rig_1dof(const io::ConfigNode& root);
+
+/// Runs every step and returns results.json plus the time-series CSV files.
+StudyOutput run_rig_1dof_study(const Rig1DofStudy& study);
+
+/// The registry entry: load_rig_1dof + run_rig_1dof_study.
+StudyOutput run_rig_1dof(const io::ConfigNode& root);
+
+/// A synthetic experiment log in the firmware's serial format (tab-separated, no header: time s,
+/// r, PWM_4, PWM_2, gyro rate, angle), made by the simulator with every effect on, sensor noise
+/// and the plant mismatch of `study.synthetic`, preceded by '#' comment lines that say so.
+std::string make_synthetic_log(const Rig1DofStudy& study);
+
+}  // namespace quadlab::studies

@@ -1,0 +1,183 @@
+#include "quadlab/studies/hover_6dof.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "quadlab/core/error.h"
+#include "quadlab/lti/analysis.h"
+#include "quadlab/lti/step_info.h"
+
+namespace quadlab::studies {
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The bundled study with short settings (same vehicle and loops).
+std::string short_study() {
+  std::string y = read_text(std::string(QUADLAB_SOURCE_DIR) + "/examples/hover-6dof/study.yaml");
+  const auto replace = [&](const std::string& a, const std::string& b) {
+    const auto p = y.find(a);
+    if (p == std::string::npos) throw std::runtime_error("short_study: missing " + a);
+    y.replace(p, a.size(), b);
+  };
+  replace("step_duration_s: 10", "step_duration_s: 6");
+  replace("ramp_duration_s: 20", "ramp_duration_s: 13");
+  replace("sine_periods: 20", "sine_periods: 8");
+  replace("circle_duration_s: 120", "circle_duration_s: 2");
+  replace("helix_duration_s: 120", "helix_duration_s: 4");
+  replace("complex_helix_duration_s: 250", "complex_helix_duration_s: 4");
+  replace("angles_deg: [1, 5, 10, 20, 30, 45, 60]", "angles_deg: [1, 60]");
+  replace("positions_m: [0.1, 0.5, 1, 2, 5, 10]", "positions_m: [0.1, 10]");
+  return y;
+}
+
+const Hover6dofStudy& bundled() {
+  static const Hover6dofStudy s = load_hover_6dof(
+      io::ConfigNode::load_file(std::string(QUADLAB_SOURCE_DIR) + "/examples/hover-6dof/study.yaml"));
+  return s;
+}
+
+const ThesisLoops& loops() {
+  static const ThesisLoops l = design_thesis_loops(bundled().vehicle, bundled().attitude, bundled().altitude, bundled().xy);
+  return l;
+}
+
+// SPEC.md values are printed to 6–8 significant digits: compare at 1e-5 relative.
+void expect_rel(double a, double b, double rel = 1e-5) { EXPECT_NEAR(a, b, rel * std::max(1.0, std::abs(b))); }
+
+TEST(Hover6dof, LoopGainsAndPolesMatchSpec) {
+  const Matrix& Ka = loops().altitude.K;
+  expect_rel(Ka(0, 0), -45.437555);
+  expect_rel(Ka(0, 1), -10.322856);
+  expect_rel(Ka(0, 2), 100.0);
+  const Matrix& Kxy = loops().xy.K;  // columns x y vx vy dx dy; rows φ θ
+  expect_rel(Kxy(0, 1), 340.288223);
+  expect_rel(Kxy(0, 3), 57.898032);
+  expect_rel(Kxy(0, 5), -1000.0);
+  expect_rel(Kxy(1, 0), -340.288223);
+  expect_rel(Kxy(1, 2), -57.898032);
+  expect_rel(Kxy(1, 4), 1000.0);
+  EXPECT_NEAR(Kxy(0, 0), 0.0, 1e-8);
+  const Matrix& K = loops().attitude.K;  // rows L M N; columns vx vy φ θ ψ p q r dφ dθ dψ
+  const double L[11] = {-5.9534e-4, 0.0442913, 19.144326, 0.244411, 0, 1.024486, -0.0016292, 0, -114.36417, -1.537263, 0};
+  const double M[11] = {-0.221457, -0.0029750, -1.222015, 86.104131, 0, -0.041848, 3.599145, 0, 7.68632, -571.82081, 0};
+  for (int j = 0; j < 11; ++j) {
+    // SPEC prints 5–8 significant digits: half a unit of the last digit.
+    EXPECT_NEAR(K(0, j), L[j], 5e-5 * std::max(1.0, std::abs(L[j])) + 1e-7) << "L col " << j;
+    EXPECT_NEAR(K(1, j), M[j], 5e-5 * std::max(1.0, std::abs(M[j])) + 1e-7) << "M col " << j;
+  }
+  expect_rel(K(2, 4), 1.150811);
+  expect_rel(K(2, 7), 0.408104);
+  expect_rel(K(2, 10), -1.591549);
+  EXPECT_FALSE(loops().attitude.warnings.empty());  // not stabilizable: the unique gain, with a warning
+  // Poles: altitude −5.106590, −2.457800 ± 3.601582j; attitude's fastest −193.4833.
+  const ComplexVector& pa = loops().altitude.poles;
+  expect_rel(pa[0].real(), -5.106590);
+  expect_rel(std::abs(pa[1].imag()), 3.601582);
+  expect_rel(loops().attitude.poles[0].real(), -193.4833, 1e-6);
+  expect_rel(loops().xy.poles[0].real(), -562.07160, 1e-6);
+}
+
+TEST(Hover6dof, XyStepRowOfTable4_2) {
+  const lti::StepInfo s = lti::step_info(loops().xy.closed_loop, 0, 0);
+  ASSERT_TRUE(s.rise_time_0to100_s && s.peak_time_s);
+  EXPECT_NEAR(*s.rise_time_0to100_s, 0.7994, 1e-4);  // SPEC: 4 decimals
+  EXPECT_NEAR(*s.peak_time_s, 1.0652, 1e-4);
+  EXPECT_NEAR(*s.overshoot_percent, 4.322, 1e-3);
+}
+
+TEST(Hover6dof, ThesisCascadeIsUnstableAndDesignedCascadeIsStable) {
+  const ComplexVector p = lti::sorted_eigenvalues(cascade_closed_loop_matrix(bundled().vehicle, loops().gains()));
+  const Eigen::Index i = [&] { Eigen::Index k; p.real().maxCoeff(&k); return k; }();
+  EXPECT_NEAR(p[i].real(), 18.93, 0.01);  // SPEC: +18.93 ± 29.99j
+  EXPECT_NEAR(std::abs(p[i].imag()), 29.99, 0.01);
+  const CascadeDesign d = design_cascade(bundled().vehicle, loops(), bundled().xy, 5.0);
+  EXPECT_TRUE(d.stable);
+  EXPECT_NEAR(d.outer_bandwidth_rad_s, d.inner_bandwidth_rad_s / 5.0, 1e-3 * d.outer_bandwidth_rad_s);
+  EXPECT_GT(d.rho, 1.0);  // slower than the thesis's outer loop
+}
+
+TEST(Hover6dof, ClosedLoopNonlinearEqualsLinearAtSmallAmplitude) {
+  HoverLoopConfig cfg;
+  cfg.params = bundled().vehicle;
+  cfg.gains = loops().gains();
+  const auto refs = [](double) { HoverReferences r; r.phi = 1e-4; r.z = -1e-4; return r; };
+  cfg.plant = PlantKind::kLinear;
+  const HoverRun lin = simulate_hover_loop(cfg, refs, 3000, 10);
+  cfg.plant = PlantKind::kNonlinear;
+  const HoverRun nl = simulate_hover_loop(cfg, refs, 3000, 10);
+  // Second-order remainder at amplitude 1e-4: relative difference ~1e-4 at most.
+  EXPECT_LT((nl.states - lin.states).cwiseAbs().maxCoeff(), 1e-4 * 1e-4 * 10);
+  EXPECT_NEAR(nl.states(models::kPhi, nl.t.size() - 1), 1e-4, 2e-6);
+}
+
+TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
+  const StudyOutput o = run_hover_6dof(io::ConfigNode::load_string(short_study(), "short.yaml"));
+  const io::Json& r = o.results;
+  for (const char* k : {"loops", "step", "ramp", "sine", "requirements", "cascade", "trajectories", "validity"})
+    EXPECT_TRUE(r.contains(k)) << k;
+  // Ramp lags (Table 4.3 / SPEC): ψ 0.723076, z 0.454376, x 0.340288 (constant); φ, θ at 12 s.
+  EXPECT_NEAR(r["ramp"]["psi"]["lag"].get<double>(), 0.723076, 2e-5);
+  EXPECT_NEAR(r["ramp"]["z"]["lag"].get<double>(), 0.454376, 2e-5);
+  EXPECT_NEAR(r["ramp"]["x"]["lag"].get<double>(), 0.340288, 2e-5);
+  EXPECT_NEAR(r["ramp"]["phi"]["lag"].get<double>(), 0.21, 0.01);
+  EXPECT_NEAR(r["ramp"]["theta"]["lag"].get<double>(), 0.19, 0.01);
+  EXPECT_TRUE(r["ramp"]["x"]["reproduced"].get<bool>());
+  // Sine at 1 rad/s, phase lags (SPEC): φ 0.16656, θ 0.14980, ψ 0.75896, z 0.45980, x 0.34652.
+  // The fit over the last 5 of 8 periods leaves a transient of the slowest modes: 1e-3.
+  EXPECT_NEAR(r["sine"]["phi"]["phase_lag"].get<double>(), 0.16656, 1e-3);
+  EXPECT_NEAR(r["sine"]["theta"]["phase_lag"].get<double>(), 0.14980, 1e-3);
+  EXPECT_NEAR(r["sine"]["psi"]["phase_lag"].get<double>(), 0.75896, 1e-3);
+  EXPECT_NEAR(r["sine"]["z"]["phase_lag"].get<double>(), 0.45980, 1e-3);
+  EXPECT_NEAR(r["sine"]["x"]["phase_lag"].get<double>(), 0.34652, 1e-3);
+  // Step rows: x rise 0–100 % and peak time reproduced, delay not.
+  EXPECT_TRUE(r["step"]["x"]["reproduced"]["RiseTime0to100"].get<bool>());
+  EXPECT_FALSE(r["step"]["x"]["reproduced"]["DelayTime"].get<bool>());
+  EXPECT_FALSE(r["cascade"]["stable"].get<bool>());
+  EXPECT_TRUE(r["cascade"]["designed"]["stable"].get<bool>());
+  for (const char* t : {"circle", "helix", "complex_helix"}) {
+    ASSERT_TRUE(r["trajectories"].contains(t)) << t;
+    EXPECT_TRUE(r["trajectories"][t]["finite"].get<bool>());
+  }
+  // The helix starts at (0, 1, 0) while the vehicle is at the origin: a real tracking error.
+  EXPECT_GT(r["trajectories"]["helix"]["max_error"]["y"].get<double>(), 0.5);
+  // Validity: 1° is linear, 60° is not.
+  const auto& v = r["validity"];
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_LT(v[0]["max_error_normalized"].get<double>(), 0.01);
+  EXPECT_GT(v[1]["max_error_normalized"].get<double>(), v[0]["max_error_normalized"].get<double>() * 10);
+  EXPECT_EQ(o.files.size(), 3u);
+}
+
+TEST(Hover6dof, BadInputsAreInputErrors) {
+  const auto expect_error = [](const std::string& from, const std::string& to, const std::string& needle) {
+    std::string y = short_study();
+    const auto p = y.find(from);
+    ASSERT_NE(p, std::string::npos) << from;
+    y.replace(p, from.size(), to);
+    try {
+      load_hover_6dof(io::ConfigNode::load_string(y, "bad.yaml"));
+      ADD_FAILURE() << "no error for " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+    }
+  };
+  expect_error("mass_kg: 1.03", "mass_kg: 0", "mass_kg");
+  expect_error("Izz_kg_m2: 0.02834", "Izz_kg_m2: -0.02834", "Izz_kg_m2");
+  expect_error("channels: [phi,", "channels: [phy,", "did you mean 'phi'");
+  expect_error("names: [circle,", "names: [square,", "unknown trajectory 'square'");
+  expect_error("max_speed_rad_s: 750", "max_speed_rad_s: 400", "hover rotor speed");
+  expect_error("bandwidth_ratio: 5", "bandwith_ratio: 5", "did you mean 'bandwidth_ratio'");
+}
+
+}  // namespace
+}  // namespace quadlab::studies

@@ -18,11 +18,18 @@ class ComplementaryFilter {
     alpha_ = alpha;
     one_minus_alpha_ = 1.0f - alpha;
     dt_s_ = dt_s;
+    alpha_dt_per_lsb_ = alpha * dt_s * (1.0f / 131.0f);
     angle_deg_ = initial_deg;
   }
   /// One update with the gyro rate [°/s] and the accelerometer angle [°]; returns the angle [°].
   float update(float rate_deg_s, float accel_angle_deg) {
     angle_deg_ = alpha_ * (angle_deg_ + rate_deg_s * dt_s_) + one_minus_alpha_ * accel_angle_deg;
+    return angle_deg_;
+  }
+  /// The same update with the rate as a raw gyro count (131 LSB per °/s) and the
+  /// accelerometer angle [°]: α·Δt/131 and 1 − α are folded into constants in reset().
+  float update_scaled(float gyro_lsb, float accel_angle_deg) {
+    angle_deg_ = alpha_ * angle_deg_ + alpha_dt_per_lsb_ * gyro_lsb + one_minus_alpha_ * accel_angle_deg;
     return angle_deg_;
   }
   float angle_deg() const { return angle_deg_; }
@@ -31,6 +38,7 @@ class ComplementaryFilter {
   float alpha_ = 0.98f;
   float one_minus_alpha_ = 0.02f;
   float dt_s_ = 0.01f;
+  float alpha_dt_per_lsb_ = 0.98f * 0.01f / 131.0f;
   float angle_deg_ = 0.0f;
 };
 

@@ -2,7 +2,7 @@
 // the host software-in-the-loop simulation.
 //
 // Per step k (t = k·Ts), from one raw MPU6050 sample (thesis 000, App. B, with its typos fixed):
-//   ω      = g_y / 131                                        rate [°/s]
+//   ω      = g_y / 131                                        rate [°/s] (1/131 folded into gains)
 //   θ_acc  = atan(−a_x/√(a_y² + a_z²))                        [°]
 //   θ      = α·(θ + ω·Ts) + (1 − α)·θ_acc                     complementary filter [°]
 //   r      = schedule(k·Ts)                                   [°]
@@ -16,8 +16,9 @@
 // design's SI gains once (include/quadlab/firmware/design.h).
 //
 // The cost is kept low for the 8-bit AVR without changing the result beyond float rounding:
-// base_i + Kr_i·r is recomputed only when the reference changes, the accelerometer angle needs one
-// square root and one division (fast_math.h), and no value is converted to SI units on the way.
+// base_i + Kr_i·r is recomputed only when the reference changes, the law runs in timer ticks
+// (gains scaled once by the power of two ticks_per_us: exact), the accelerometer angle needs one
+// square root and one division (fast_math.h), and nothing is converted for the log inside the step.
 #ifndef QUADLAB_EMBEDDED_CONTROL_LAW_H
 #define QUADLAB_EMBEDDED_CONTROL_LAW_H
 
@@ -44,19 +45,27 @@ struct ControllerParams {
   float k_int_us_per_deg_s[2];        ///< Ki_i [µs/(°·s)]; both 0 = no integrator
   float min_us;                       ///< lower saturation limit [µs]
   float max_us;                       ///< upper saturation limit [µs]
-  float ticks_per_us;                 ///< output timer ticks per µs (2 at 16 MHz / 8)
+  float ticks_per_us;                 ///< output timer ticks per µs (2 at 16 MHz / 8); a power of two
   Schedule schedule;                  ///< reference schedule
 };
 
 /// What one step produced (also what the serial log prints).
 struct StepOutput {
-  float time_s;          ///< k·Ts [s]
+  uint32_t step;         ///< k
   float reference_deg;   ///< r [°]
-  float pwm_us[2];       ///< saturated δ_4, δ_2 [µs]
-  uint16_t pulse_ticks[2];  ///< the same in timer ticks, rounded
-  float rate_deg_s;      ///< ω [°/s]
+  float pwm_ticks_plus_half[2];  ///< saturated δ_4, δ_2 [timer ticks] + 0.5 (before rounding down)
+  uint16_t pulse_ticks[2];  ///< the same rounded to whole ticks (what the ESC output sends)
+  int16_t gyro_raw;      ///< g_y [LSB]; ω = rate_deg_s()
   float angle_deg;       ///< filtered θ [°]
   bool saturated;        ///< either output was clamped
+  /// δ_i [µs] (exact: ticks_per_us is a power of two).
+  float pwm_us(uint8_t i, float ticks_per_us) const {
+    return (pwm_ticks_plus_half[i] - 0.5f) / ticks_per_us;
+  }
+  /// ω [°/s].
+  float rate_deg_s() const { return mpu6050::gyro_deg_s(gyro_raw); }
+  /// k·Ts [s].
+  float time_s(float sample_time_s) const { return static_cast<float>(step) * sample_time_s; }
 };
 
 class RigController {
@@ -69,6 +78,18 @@ class RigController {
     step_ = 0;
     integral_deg_s_ = 0.0f;
     has_integrator_ = params->k_int_us_per_deg_s[0] != 0.0f || params->k_int_us_per_deg_s[1] != 0.0f;
+    scale_ = params->ticks_per_us;
+    for (uint8_t i = 0; i < 2; ++i) {
+      k_angle_ticks_[i] = scale_ * params->k_angle_us_per_deg[i];
+      k_rate_ticks_[i] = scale_ * params->k_rate_us_per_deg_s[i] * (1.0f / mpu6050::kGyroLsbPerDegS);
+      k_int_ticks_[i] = scale_ * params->k_int_us_per_deg_s[i];
+    }
+    min_ticks_ = scale_ * params->min_us;
+    max_ticks_ = scale_ * params->max_us;
+    min_rounded_ = min_ticks_ + 0.5f;
+    max_rounded_ = max_ticks_ + 0.5f;
+    min_ticks_int_ = static_cast<int32_t>(min_rounded_);
+    max_ticks_int_ = static_cast<int32_t>(max_rounded_);
     bool changed = false;
     reference_deg_ = schedule_.at_step(0, &changed);
     update_offsets();
@@ -77,32 +98,43 @@ class RigController {
   /// One control step with the sample read at time k·Ts; advances k.
   void step(const mpu6050::RawSample& s, StepOutput* out) {
     const ControllerParams& p = *p_;
-    const float rate = mpu6050::gyro_deg_s(s.gyro[1]);
-    const float angle = filter_.update(rate, mpu6050::accel_pitch_deg(s));
+    // The gyro scale 1/131 is folded into the filter's and the law's rate gains (reset()), so the
+    // raw count is used directly; the rate in °/s is computed for the log only (rate_deg_s()).
+    const float gyro = static_cast<float>(s.gyro[1]);
+    const float angle = filter_.update_scaled(gyro, mpu6050::accel_pitch_deg(s));
     bool changed = false;
     const float r = schedule_.at_step(step_, &changed);
     if (changed) {
       reference_deg_ = r;
       update_offsets();
     }
+    // The law runs in timer ticks: every µs quantity was scaled once by ticks_per_us, a power of
+    // two, so the result is the law in µs followed by an exact scaling. Saturation compares the
+    // rounded tick counts as integers (cheap on the AVR); the unrounded value is clamped with it.
     bool saturated = false;
     for (uint8_t i = 0; i < 2; ++i) {
-      float u = offset_us_[i] - p.k_angle_us_per_deg[i] * angle - p.k_rate_us_per_deg_s[i] * rate;
-      if (has_integrator_) u += p.k_int_us_per_deg_s[i] * integral_deg_s_;
-      if (u < p.min_us) {
-        u = p.min_us;
+      // offset_ticks_ includes the +0.5 of rounding: rounded = u + 0.5, ticks = ⌊u + 0.5⌋ inside
+      // the limits (u > 0 there).
+      float rounded = offset_ticks_[i] - k_angle_ticks_[i] * angle - k_rate_ticks_[i] * gyro;
+      if (has_integrator_) rounded += k_int_ticks_[i] * integral_deg_s_;
+      const int32_t ticks = static_cast<int32_t>(rounded);
+      if (ticks < min_ticks_int_ || (ticks == min_ticks_int_ && rounded < min_rounded_)) {
+        rounded = min_rounded_;
+        out->pulse_ticks[i] = static_cast<uint16_t>(min_ticks_int_);
         saturated = true;
-      } else if (u > p.max_us) {
-        u = p.max_us;
+      } else if (ticks > max_ticks_int_ || (ticks == max_ticks_int_ && rounded > max_rounded_)) {
+        rounded = max_rounded_;
+        out->pulse_ticks[i] = static_cast<uint16_t>(max_ticks_int_);
         saturated = true;
+      } else {
+        out->pulse_ticks[i] = static_cast<uint16_t>(ticks);
       }
-      out->pwm_us[i] = u;
-      out->pulse_ticks[i] = static_cast<uint16_t>(u * p.ticks_per_us + 0.5f);
+      out->pwm_ticks_plus_half[i] = rounded;
     }
     if (has_integrator_ && !saturated) integral_deg_s_ += p.sample_time_s * (r - angle);
-    out->time_s = static_cast<float>(step_) * p.sample_time_s;
+    out->step = step_;
     out->reference_deg = r;
-    out->rate_deg_s = rate;
+    out->gyro_raw = s.gyro[1];
     out->angle_deg = angle;
     out->saturated = saturated;
     ++step_;
@@ -115,7 +147,7 @@ class RigController {
  private:
   void update_offsets() {
     for (uint8_t i = 0; i < 2; ++i) {
-      offset_us_[i] = p_->base_us[i] + p_->k_ref_us_per_deg[i] * reference_deg_;
+      offset_ticks_[i] = scale_ * (p_->base_us[i] + p_->k_ref_us_per_deg[i] * reference_deg_) + 0.5f;
     }
   }
 
@@ -124,7 +156,17 @@ class RigController {
   ScheduleCursor schedule_;
   uint32_t step_ = 0;
   float reference_deg_ = 0.0f;
-  float offset_us_[2] = {0.0f, 0.0f};
+  float scale_ = 2.0f;  // ticks per µs
+  float offset_ticks_[2] = {0.0f, 0.0f};
+  float k_angle_ticks_[2] = {0.0f, 0.0f};
+  float k_rate_ticks_[2] = {0.0f, 0.0f};
+  float k_int_ticks_[2] = {0.0f, 0.0f};
+  float min_ticks_ = 0.0f;
+  float max_ticks_ = 0.0f;
+  float min_rounded_ = 0.0f;  // limits + 0.5, in the units of `rounded`
+  float max_rounded_ = 0.0f;
+  int32_t min_ticks_int_ = 0;
+  int32_t max_ticks_int_ = 0;
   float integral_deg_s_ = 0.0f;
   bool has_integrator_ = false;
 };

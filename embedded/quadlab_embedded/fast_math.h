@@ -22,36 +22,55 @@
 namespace quadlab {
 namespace embedded {
 
-/// atan2(y, x) in degrees, in (−180°, 180°]; atan2_deg(0, 0) = 0. Error ≤ 2e-5° (see above).
+/// The bits of a float (IEEE binary32 on both targets).
+inline uint32_t float_bits(float x) {
+  uint32_t u;
+  __builtin_memcpy(&u, &x, sizeof u);
+  return u;
+}
+inline float float_from_bits(uint32_t u) {
+  float x;
+  __builtin_memcpy(&x, &u, sizeof x);
+  return x;
+}
+
+/// atan2(y, x) in degrees, in [−180°, 180°]; atan2_deg(±0, ±0) = 0. Error ≤ 2e-5° (see above).
+/// y, x must not be NaN. The folding works on the bit patterns: |·| clears the sign bit, and two
+/// non-negative floats compare like their bit patterns as integers — cheap on an 8-bit CPU.
 inline float atan2_deg(float y, float x) {
   const float kTanPi8 = 0.41421356f;
   const float kC0 = 5.729564251e+01f;
   const float kC1 = -1.908761373e+01f;
   const float kC2 = 1.121908125e+01f;
   const float kC3 = -6.176356438e+00f;
-  float ay = abs_f(y);
-  float ax = abs_f(x);
-  const bool swapped = ay > ax;
+  const uint32_t kSign = 0x80000000u;
+  const uint32_t by = float_bits(y);
+  const uint32_t bx = float_bits(x);
+  uint32_t a_bits = by & ~kSign;  // |y|
+  uint32_t b_bits = bx & ~kSign;  // |x|
+  const bool swapped = a_bits > b_bits;
   if (swapped) {
-    const float t = ay;
-    ay = ax;
-    ax = t;
+    const uint32_t t = a_bits;
+    a_bits = b_bits;
+    b_bits = t;
   }
-  if (ax == 0.0f) return 0.0f;  // y = x = 0
+  if (b_bits == 0) return 0.0f;  // y = x = 0
+  const float a = float_from_bits(a_bits);  // 0 ≤ a ≤ b
+  const float b = float_from_bits(b_bits);
   float offset = 0.0f;
-  float num = ay;
-  float den = ax;
-  if (ay > kTanPi8 * ax) {
-    num = ay - ax;
-    den = ay + ax;
+  float num = a;
+  float den = b;
+  if (a > kTanPi8 * b) {
+    num = a - b;
+    den = a + b;
     offset = 45.0f;
   }
   const float z = num / den;
   const float z2 = z * z;
-  float a = offset + z * (kC0 + z2 * (kC1 + z2 * (kC2 + z2 * kC3)));
-  if (swapped) a = 90.0f - a;
-  if (x < 0.0f) a = 180.0f - a;
-  return y < 0.0f ? -a : a;
+  float r = offset + z * (kC0 + z2 * (kC1 + z2 * (kC2 + z2 * kC3)));
+  if (swapped) r = 90.0f - r;
+  if (bx & kSign) r = 180.0f - r;
+  return (by & kSign) ? -r : r;
 }
 
 }  // namespace embedded

@@ -36,17 +36,17 @@ class ScheduleCursor {
  public:
   void reset(const Schedule* schedule, float sample_time_s) {
     schedule_ = schedule;
-    sample_time_s_ = sample_time_s;
     index_ = 0;
-    end_step_ = schedule_end_step(schedule->segments[0].end_s, sample_time_s);
+    for (uint8_t i = 0; i < schedule->count; ++i) {
+      end_steps_[i] = schedule_end_step(schedule->segments[i].end_s, sample_time_s);
+    }
   }
   /// The reference [°] at step k; k must not decrease between calls. Sets *changed when the
   /// value may differ from the previous call's (a new segment was entered).
   float at_step(uint32_t k, bool* changed) {
     *changed = false;
-    while (k > end_step_ && index_ + 1 < schedule_->count) {
+    while (k > end_steps_[index_] && index_ + 1 < schedule_->count) {
       ++index_;
-      end_step_ = schedule_end_step(schedule_->segments[index_].end_s, sample_time_s_);
       *changed = true;
     }
     return schedule_->segments[index_].value_deg;
@@ -54,9 +54,8 @@ class ScheduleCursor {
 
  private:
   const Schedule* schedule_ = 0;
-  float sample_time_s_ = 0.01f;
   uint8_t index_ = 0;
-  uint32_t end_step_ = 0;
+  uint32_t end_steps_[kMaxScheduleSegments] = {};
 };
 
 /// The reference [°] at time t [s] (for plotting and host checks; the firmware uses the cursor).

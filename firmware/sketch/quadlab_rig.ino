@@ -50,15 +50,16 @@ bool read_sample(ql::mpu6050::RawSample* s) {
 }
 
 void log_step(const ql::StepOutput& o) {
-  Serial.print(o.time_s, 3);
+  const float tpu = quadlab_gen::kParams.ticks_per_us;
+  Serial.print(o.time_s(quadlab_gen::kParams.sample_time_s), 3);
   Serial.print('\t');
   Serial.print(o.reference_deg, 2);
   Serial.print('\t');
-  Serial.print(o.pwm_us[ql::kMotor4], 2);
+  Serial.print(o.pwm_us(ql::kMotor4, tpu), 2);
   Serial.print('\t');
-  Serial.print(o.pwm_us[ql::kMotor2], 2);
+  Serial.print(o.pwm_us(ql::kMotor2, tpu), 2);
   Serial.print('\t');
-  Serial.print(o.rate_deg_s, 2);
+  Serial.print(o.rate_deg_s(), 2);
   Serial.print('\t');
   Serial.println(o.angle_deg, 2);
 }

@@ -72,12 +72,10 @@ class FloatLaw {
     controller_.step(s, &out);
     LawOutput o{};
     o.r_deg = out.reference_deg;
-    o.rate_deg_s = out.rate_deg_s;
+    for (int i = 0; i < 2; ++i) o.pwm_us[i] = out.pwm_us(static_cast<std::uint8_t>(i), params_.ticks_per_us);
+    o.rate_deg_s = out.rate_deg_s();
     o.angle_deg = out.angle_deg;
-    for (int i = 0; i < 2; ++i) {
-      o.pwm_us[i] = out.pwm_us[i];
-      o.pulse_ticks[i] = out.pulse_ticks[i];
-    }
+    for (int i = 0; i < 2; ++i) o.pulse_ticks[i] = out.pulse_ticks[i];
     return o;
   }
 

@@ -4,7 +4,7 @@
 PRESET ?= release
 BIN := build/$(PRESET)/bin/quadlab
 
-.PHONY: all deps build test run bench fuzz clean
+.PHONY: all deps build test run bench fuzz firmware clean
 
 all: build
 
@@ -29,6 +29,13 @@ FUZZ_SECONDS ?= 60
 fuzz:
 	@bash scripts/install-deps.sh --fuzz
 	@bash fuzz/run.sh $(FUZZ_SECONDS)
+
+# The rig firmware (issue 7): generate the sketch from the design and build it for the ATmega328P
+# (ELF, HEX, flash/RAM use) into out/firmware/; then
+#   build/release/bin/quadlab pil $(FIRMWARE_DESIGN) --elf out/firmware/build/quadlab_rig.elf
+FIRMWARE_DESIGN ?= firmware/examples/thesis_design.yaml
+firmware: build
+	@bash firmware/make-firmware.sh $(BIN) $(FIRMWARE_DESIGN) out/firmware
 
 clean:
 	rm -rf build out

@@ -16,6 +16,8 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev     # benchmarks under bench/
   gnuplot-nox          # figures (SVG/PNG) for the reports
+  gcc-avr binutils-avr avr-libc arduino-core-avr  # make firmware: the rig's ATmega328P sketch (avr-g++, Debian's Arduino core + Wire)
+  simavr libsimavr-dev libsimavrparts1  # quadlab pil: the firmware processor-in-the-loop on a simulated ATmega328P
 )
 if [[ "${1:-}" == "--golden" ]]; then
   packages+=(octave octave-control python3-scipy python3-numpy)

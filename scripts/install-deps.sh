@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev     # benchmarks under bench/
   gnuplot-nox          # figures (SVG/PNG) for the reports
+  nodejs               # runs the report browser test (tests/report/browser_check.mjs, playwright-core)
   gcc-avr binutils-avr avr-libc arduino-core-avr  # make firmware: the rig's ATmega328P sketch (avr-g++, Debian's Arduino core + Wire)
   simavr libsimavr-dev libsimavrparts1  # quadlab pil: the firmware processor-in-the-loop on a simulated ATmega328P
 )
@@ -35,12 +36,30 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [[ ${#missing[@]} -eq 0 ]]; then
-  exit 0
-fi
-
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# Report browser test (tests/report): Debian's chromium, driven headless by playwright-core from
+# npm (pinned in tests/report/package-lock.json; it downloads no browser of its own). chromium is
+# installed on its own so that a machine where it cannot be installed still builds and tests:
+# the browser test then reports SKIP (and only then). npm comes with nodesource's nodejs; Debian's
+# nodejs needs the separate npm package.
+here=$(cd "$(dirname "$0")/.." && pwd)
+if ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
+  echo "install-deps: installing chromium (report browser test)"
+  { $SUDO apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium; } ||
+    echo "install-deps: WARNING: chromium could not be installed; the report browser test will be skipped"
+fi
+if ! command -v npm >/dev/null; then
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm
+fi
+if [[ ! -f "$here/tests/report/node_modules/playwright-core/package.json" ]]; then
+  echo "install-deps: npm ci in tests/report (playwright-core)"
+  npm ci --prefix "$here/tests/report" --no-audit --no-fund --loglevel=error
+fi

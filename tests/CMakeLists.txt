@@ -37,3 +37,6 @@ endif()
 add_test(NAME install.downstream_find_package
          COMMAND ${PROJECT_SOURCE_DIR}/tests/install/downstream_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install.downstream_find_package PROPERTIES LABELS install TIMEOUT 300)
+
+# Report: sample report, index and the headless-Chromium check (tests/report/CMakeLists.txt).
+add_subdirectory(report)

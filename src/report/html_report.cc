@@ -60,7 +60,7 @@ td.verdict.bad { color: #a3261c; }
 td.verdict.none { color: #6b7280; font-weight: 400; }
 td.note { color: #4a5263; font-size: 13px; }
 figure { margin: 16px 0 24px; padding: 8px; border: 1px solid #e3e6eb; border-radius: 6px; background: #fff; }
-figure svg { display: block; width: 100%; max-width: 100%; height: auto; margin: 0 auto; }
+figure svg { display: block; max-width: 100%; height: auto; margin: 0 auto; }
 figcaption { margin-top: 6px; color: #374151; font-size: 14px; }
 figcaption .files { color: #6b7280; font-size: 13px; }
 figcaption a { color: #0b5cad; }

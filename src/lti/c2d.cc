@@ -199,7 +199,7 @@ Discretization parse_discretization(const std::string& name) {
   if (name == "zoh") return Discretization::kZoh;
   if (name == "tustin" || name == "bilinear") return Discretization::kTustin;
   if (name == "foh") return Discretization::kFoh;
-  throw InputError(fmt::format("unknown discretization method '{}' (use zoh, tustin or foh)", name));
+  throw InputError(fmt::format("--method: unknown discretization method '{}' (use zoh, tustin or foh)", name));
 }
 
 const char* to_string(Discretization method) {

@@ -116,6 +116,104 @@ Matrix expm(const Eigen::Ref<const Matrix>& M) {
   return R;
 }
 
+ZohMaps zoh_maps(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B, double T) {
+  if (A.rows() != A.cols() || B.rows() != A.rows()) {
+    throw InputError(fmt::format("zoh_maps: A is {}x{} and B is {}x{}", A.rows(), A.cols(), B.rows(),
+                                 B.cols()));
+  }
+  if (!std::isfinite(T) || T <= 0.0) {
+    throw InputError(fmt::format("zoh_maps: the step must be a positive number of seconds, got {}", T));
+  }
+  require_finite(A, "A");
+  require_finite(B, "B");
+  const auto nx = A.rows();
+  const auto nu = B.cols();
+  const auto nc = nx + nu;
+  if (nx == 0) return {Matrix(0, 0), Matrix(0, nu)};
+  // The top block row W_k = [N1^k, N1^{k−1} N2] of M^k, M = [N1 N2; 0 0] = [A B; 0 0]·T; every
+  // M^k (k ≥ 1) is [W_k; 0], and [a; 0]·[c; 0] = [a_left · c; 0].
+  Matrix W1(nx, nc);
+  W1.leftCols(nx) = A * T;
+  W1.rightCols(nu) = B * T;
+  // ‖M‖₁ = largest column sum of |W1| (the bottom rows are zero).
+  const double norm1 = W1.cwiseAbs().colwise().sum().maxCoeff();
+  int squarings = 0;
+  int m;
+  if (norm1 <= kTheta3) {
+    m = 3;
+  } else if (norm1 <= kTheta5) {
+    m = 5;
+  } else if (norm1 <= kTheta7) {
+    m = 7;
+  } else if (norm1 <= kTheta9) {
+    m = 9;
+  } else {
+    m = 13;
+    squarings = std::max(0, static_cast<int>(std::ceil(std::log2(norm1 / kTheta13))));
+    W1 *= std::ldexp(1.0, -squarings);
+  }
+  const Matrix W2 = W1.leftCols(nx) * W1;
+  Matrix W4, W6, W8;
+  if (m >= 5) W4.noalias() = W2.leftCols(nx) * W2;
+  if (m >= 7) W6.noalias() = W4.leftCols(nx) * W2;
+  if (m >= 9 && m < 13) W8.noalias() = W4.leftCols(nx) * W4;
+  // S = Σ b_{k+1} W_k and V = Σ b_k W_k over even k ≥ 2: the odd and even Padé sums without their
+  // identity terms (b1·I and b0·I).
+  Matrix S(nx, nc), V(nx, nc);
+  auto sums = [&](const double* b, int deg) {
+    S = b[3] * W2;
+    V = b[2] * W2;
+    if (deg >= 5) { S += b[5] * W4; V += b[4] * W4; }
+    if (deg >= 7) { S += b[7] * W6; V += b[6] * W6; }
+    if (deg >= 9) { S += b[9] * W8; V += b[8] * W8; }
+  };
+  const double* b = nullptr;
+  switch (m) {
+    case 3: b = kB3.data(); sums(b, 3); break;
+    case 5: b = kB5.data(); sums(b, 5); break;
+    case 7: b = kB7.data(); sums(b, 7); break;
+    case 9: b = kB9.data(); sums(b, 9); break;
+    default: {
+      b = kB13.data();
+      const Matrix X = b[13] * W6 + b[11] * W4 + b[9] * W2;
+      const Matrix Y = b[12] * W6 + b[10] * W4 + b[8] * W2;
+      S.noalias() = W6.leftCols(nx) * X;
+      S += b[7] * W6 + b[5] * W4 + b[3] * W2;
+      V.noalias() = W6.leftCols(nx) * Y;
+      V += b[6] * W6 + b[4] * W4 + b[2] * W2;
+    }
+  }
+  // Σ_odd = [b1·I + S_left, S_right; 0, b1·I];  U = M·Σ_odd has top row
+  // [N1(b1·I + S_left), N1·S_right + b1·N2] and a zero bottom row.
+  Matrix U(nx, nc);
+  Matrix odd_left = S.leftCols(nx);
+  odd_left.diagonal().array() += b[1];
+  U.leftCols(nx).noalias() = W1.leftCols(nx) * odd_left;
+  U.rightCols(nu).noalias() = W1.leftCols(nx) * S.rightCols(nu);
+  U.rightCols(nu) += b[1] * W1.rightCols(nu);
+  // Q = V − U = [b0·I + V_l − U_l, V_r − U_r; 0, b0·I], P = V + U likewise. Solving Q R = P:
+  // R = [Q1⁻¹ P1, Q1⁻¹ (P2 − Q2); 0, I].
+  Matrix Q1 = V.leftCols(nx) - U.leftCols(nx);
+  Q1.diagonal().array() += b[0];
+  Matrix rhs(nx, nc);
+  rhs.leftCols(nx) = V.leftCols(nx) + U.leftCols(nx);
+  rhs.leftCols(nx).diagonal().array() += b[0];
+  rhs.rightCols(nu) = 2.0 * U.rightCols(nu);  // (V_r + U_r) − (V_r − U_r)
+  Matrix R = Q1.partialPivLu().solve(rhs);
+  // Squaring: [F G; 0 I]² = [F², F G + G; 0 I].
+  Matrix tmp(nx, nc);
+  for (int i = 0; i < squarings; ++i) {
+    tmp.noalias() = R.leftCols(nx) * R;
+    tmp.rightCols(nu) += R.rightCols(nu);
+    R.swap(tmp);
+  }
+  if (!R.allFinite()) {
+    throw NumericalError(fmt::format(
+        "c2d zoh: the exponential overflowed (1-norm of [A B]·T is {:g})", norm1));
+  }
+  return {R.leftCols(nx), R.rightCols(nu)};
+}
+
 StateSpace c2d(const StateSpace& sys, double Ts, Discretization method, const C2dOptions& options) {
   if (!std::isfinite(Ts) || Ts <= 0.0) {
     throw InputError(fmt::format("c2d: the sample time Ts must be a positive number of seconds, got {}", Ts));
@@ -133,11 +231,8 @@ StateSpace c2d(const StateSpace& sys, double Ts, Discretization method, const C2
   switch (method) {
     case Discretization::kZoh: {
       // Van Loan: e^{[A B; 0 0]T} = [Ad Bd; 0 I].
-      Matrix M = Matrix::Zero(nx + nu, nx + nu);
-      M.topLeftCorner(nx, nx) = A * Ts;
-      M.topRightCorner(nx, nu) = B * Ts;
-      const Matrix E = expm(M);
-      return StateSpace(E.topLeftCorner(nx, nx), E.topRightCorner(nx, nu), sys.C(), sys.D(), Ts);
+      ZohMaps z = zoh_maps(A, B, Ts);
+      return StateSpace(std::move(z.Phi), std::move(z.Gamma), sys.C(), sys.D(), Ts);
     }
     case Discretization::kFoh: {
       // e^{[A B 0; 0 0 I; 0 0 0]T} = [Φ Γ1 Γ2; 0 I I; 0 0 I] with Γ1 = ∫₀ᵀe^{Aτ}dτ B,

@@ -213,5 +213,25 @@ TEST(C2d, StaticGainHasNoStates) {
   }
 }
 
+
+TEST(ZohMaps, MatchesExpmOfBlockMatrixForEveryPadeDegree) {
+  // The structured algorithm must equal expm([A B; 0 0]T) (same Padé degree and scaling, so up
+  // to rounding: 1e-13 relative) for step sizes covering degrees 3, 5, 7, 9 and 13 with s > 0.
+  std::srand(5);
+  const Matrix A = Matrix::Random(6, 6) - 2.0 * Matrix::Identity(6, 6);
+  const Matrix B = Matrix::Random(6, 3);
+  for (double T : {1e-4, 0.02, 0.08, 0.2, 0.5, 3.0, 40.0}) {
+    Matrix M = Matrix::Zero(9, 9);
+    M.topLeftCorner(6, 6) = A * T;
+    M.topRightCorner(6, 3) = B * T;
+    const Matrix E = expm(M);
+    const auto z = zoh_maps(A, B, T);
+    EXPECT_LT(rel_err(z.Phi, E.topLeftCorner(6, 6)), 1e-13) << T;
+    EXPECT_LT(rel_err(z.Gamma, E.topRightCorner(6, 3)), 1e-13) << T;
+  }
+  EXPECT_THROW(zoh_maps(A, B, 0.0), InputError);
+  EXPECT_THROW(zoh_maps(A, Matrix::Zero(5, 1), 0.1), InputError);
+}
+
 }  // namespace
 }  // namespace quadlab::lti

@@ -27,11 +27,8 @@ StepMaps discretize_step(const Matrix& A, const Matrix& B, double h, InputHold h
   const auto nx = A.rows();
   const auto nu = B.cols();
   if (hold == InputHold::kZoh) {
-    Matrix M = Matrix::Zero(nx + nu, nx + nu);
-    M.topLeftCorner(nx, nx) = A * h;
-    M.topRightCorner(nx, nu) = B * h;
-    const Matrix E = expm(M);
-    return {E.topLeftCorner(nx, nx), E.topRightCorner(nx, nu), Matrix()};
+    ZohMaps z = zoh_maps(A, B, h);
+    return {std::move(z.Phi), std::move(z.Gamma), Matrix()};
   }
   const auto n = nx + 2 * nu;
   Matrix M = Matrix::Zero(n, n);
@@ -42,6 +39,24 @@ StepMaps discretize_step(const Matrix& A, const Matrix& B, double h, InputHold h
   const Matrix G1 = E.block(0, nx, nx, nu);
   const Matrix G2 = E.block(0, nx + nu, nx, nu);
   return {E.topLeftCorner(nx, nx), G1 - G2, G2};
+}
+
+// X.col(k+1) += Phi · X.col(k) for k = 0 … N−2, column-major, without per-step allocation or
+// call overhead (the lsim inner loop: for 16 states this is 256 multiply-adds per sample).
+void recurse(const Matrix& Phi, Matrix& X) {
+  const Eigen::Index n = Phi.rows();
+  const Eigen::Index N = X.cols();
+  const double* __restrict P = Phi.data();
+  double* x = X.data();
+  for (Eigen::Index k = 0; k + 1 < N; ++k) {
+    const double* __restrict xk = x + k * n;
+    double* __restrict xn = x + (k + 1) * n;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double a = xk[j];
+      const double* __restrict c = P + j * n;
+      for (Eigen::Index i = 0; i < n; ++i) xn[i] += c[i] * a;
+    }
+  }
 }
 
 // Steps equal within this relative tolerance share one discretization.
@@ -114,7 +129,7 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
     // x[k+1] = A x[k] + B u[k]: the input terms for all k in one product, then the recursion.
     r.x.rightCols(N - 1).noalias() = sys.B() * u.leftCols(N - 1);
     const Matrix& A = sys.A();
-    for (Eigen::Index k = 0; k + 1 < N; ++k) r.x.col(k + 1).noalias() += A * r.x.col(k);
+    recurse(A, r.x);
     finish(sys, u, r);
     return r;
   }
@@ -130,7 +145,7 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
     const StepMaps m = discretize_step(sys.A(), sys.B(), h_mean, options.hold);
     r.x.rightCols(N - 1).noalias() = m.Bk * u.leftCols(N - 1);
     if (foh) r.x.rightCols(N - 1).noalias() += m.Bk1 * u.rightCols(N - 1);
-    for (Eigen::Index k = 0; k + 1 < N; ++k) r.x.col(k + 1).noalias() += m.Phi * r.x.col(k);
+    recurse(m.Phi, r.x);
     finish(sys, u, r);
     return r;
   }

@@ -101,12 +101,11 @@ class ExactSampler final : public Sampler {
  private:
   // {y, ẏ} at t_k + τ.
   std::pair<double, double> value(Eigen::Index k, double tau) const {
-    const auto n = A_.rows();
-    Matrix M = Matrix::Zero(n + 1, n + 1);
-    M.topLeftCorner(n, n) = A_ * tau;
-    M.topRightCorner(n, 1) = b_ * tau;
-    const Matrix E = expm(M);
-    const Vector x = E.topLeftCorner(n, n) * X_.col(k) + E.topRightCorner(n, 1);
+    Vector x = X_.col(k);
+    if (tau > 0.0) {
+      const ZohMaps z = zoh_maps(A_, b_, tau);
+      x = z.Phi * X_.col(k) + z.Gamma;
+    }
     return {c_.dot(x) + d_, c_.dot(A_ * x + b_)};
   }
 

@@ -41,6 +41,17 @@ struct C2dOptions {
 /// Throws InputError if M is not square or has non-finite entries. A 0×0 matrix gives 0×0.
 Matrix expm(const Eigen::Ref<const Matrix>& M);
 
+/// The ZOH maps of ẋ = Ax + Bu over one step T [s]: Φ = e^{AT} (nx × nx) and
+/// Γ = ∫₀ᵀ e^{Aτ}dτ·B (nx × nu), i.e. e^{[A B; 0 0]T} = [Φ Γ; 0 I] (Van Loan 1978). Same algorithm
+/// as `expm` on the (nx+nu)-square block matrix, but every product and the Padé solve use only its
+/// nonzero nx-row blocks (about 40 % fewer flops for 16 states and 4 inputs).
+/// Throws InputError on mismatched sizes, non-finite entries or T ≤ 0 / non-finite.
+struct ZohMaps {
+  Matrix Phi;
+  Matrix Gamma;
+};
+ZohMaps zoh_maps(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B, double T);
+
 /// Discretizes a continuous system with sample time `Ts` [s] by `method`.
 /// ZOH and FOH use one exponential of a block matrix ([A B; 0 0]·T for ZOH, Van Loan 1978), so
 /// singular A (integrators, double integrators, integrator chains) is fine: A is never inverted.

@@ -259,7 +259,7 @@ TEST(BadLines, GarbageSkippedCountedAndReported) {
 }
 
 TEST(BadLines, BinaryBytesAreEscapedInMessages) {
-  const std::string text = std::string("a,b\n1,2\n3,\0\x01\x80z\n", 17);
+  const std::string text = std::string("a,b\n1,2\n3,\0\x01\x80z\n", 15);
   EXPECT_EQ(error_of([&] { parse(text); }), "t.csv:3: column 'b' (field 2): '\\x00\\x01\\x80z' is not a number");
 }
 

@@ -18,7 +18,8 @@
 // tab-separated, no header, CRLF from Serial.println) loads as is.
 //
 // Numbers are parsed with std::from_chars (a leading '+' and surrounding blanks or double quotes
-// are accepted); decimal commas are not. Every cell must be a finite double: NaN, Inf and values
+// are accepted); decimal commas, thousands separators and quoted fields containing the delimiter
+// are not. Every cell must be a finite double: NaN, Inf and values
 // beyond ±1.8e308 are rejected (values that underflow become 0 or subnormal, as strtod).
 //
 // Bad data lines (a non-numeric or non-finite cell, a wrong number of fields, a line longer than
@@ -137,7 +138,8 @@ Table resample_uniform(const Table& table, Eigen::Index time_column,
 class TableStream {
  public:
   /// Opens `path` ("-": standard input) and detects the layout; throws InputError when the file
-  /// cannot be read, is UTF-16, empty, has only comments, or (strict) starts with a bad line.
+  /// cannot be read, is UTF-16 or has bare-CR line ends, is empty or has only comments. Bad
+  /// lines are reported by next().
   explicit TableStream(const std::string& path, const TableReadOptions& options = {});
   /// Streams the bytes `text` (kept by reference: it must outlive the stream), read in pieces of
   /// `chunk_bytes` (tests and fuzzers use small pieces to exercise the buffer refills).
@@ -156,7 +158,8 @@ class TableStream {
   /// Advances to the next data row; false at the end of the file. Throws InputError on a bad line
   /// (unless skip_bad_lines), and at the end if the file had no valid data row.
   bool next();
-  /// The current row (columns() finite values); valid until the next call of next().
+  /// The current row (columns() finite values) after next() returned true; valid until the
+  /// next call of next().
   std::span<const double> row() const;
   std::size_t line() const;  ///< 1-based file line of the current row
   std::size_t rows_read() const;

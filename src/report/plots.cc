@@ -273,12 +273,12 @@ Figure trajectory_figure(std::string title, const Path3& actual, const Path3& re
   sp.zlabel = std::move(zlabel);
   Series ref = series(reference, "reference");
   ref.style = SeriesStyle::kDashed;
-  ref.color = "#404040";
+  ref.color = "#000000";
   ref.line_width = 1.2;
   Series act = series(actual, "actual");
   act.color = color_cycle()[0];
   act.line_width = 2.0;
-  sp.series.push_back(std::move(ref));
+  // The flown path first, the reference dashed on top of it: where they coincide both stay visible.
   if (!act.x.empty()) {
     Series start;
     start.name = "start";
@@ -290,9 +290,11 @@ Figure trajectory_figure(std::string title, const Path3& actual, const Path3& re
     start.y = {act.y.front()};
     start.z = {act.z.front()};
     sp.series.push_back(std::move(act));
+    sp.series.push_back(std::move(ref));
     sp.series.push_back(std::move(start));
   } else {
     sp.series.push_back(std::move(act));  // validate_figure reports the empty path
+    sp.series.push_back(std::move(ref));
   }
   Figure f;
   f.title = std::move(title);

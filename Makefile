@@ -30,10 +30,10 @@ fuzz:
 	@bash scripts/install-deps.sh --fuzz
 	@bash fuzz/run.sh $(FUZZ_SECONDS)
 
-# The rig firmware (issue 7): generate the sketch from the design and build it for the ATmega328P
+# The rig firmware (issue 7): generate the sketch from the study's design and build it for the ATmega328P
 # (ELF, HEX, flash/RAM use) into out/firmware/; then
 #   build/release/bin/quadlab pil $(FIRMWARE_DESIGN) --elf out/firmware/build/quadlab_rig.elf
-FIRMWARE_DESIGN ?= firmware/examples/thesis_design.yaml
+FIRMWARE_DESIGN ?= examples/rig-1dof/study.yaml
 firmware: build
 	@bash firmware/make-firmware.sh $(BIN) $(FIRMWARE_DESIGN) out/firmware
 

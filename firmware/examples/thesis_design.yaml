@@ -2,8 +2,8 @@
 # on the model as published, θ in degrees), in the plain firmware-design format, with the thesis's
 # limits, 10 ms loop, 5 s ESC arming and 60 s reference schedule (the default when `schedule` is
 # omitted). `make firmware` builds it; `quadlab pil` runs it against the plant below.
-# Stop-gap input: the gains here are the design's result copied from SPEC.md's recomputation;
-# generating from examples/rig-1dof/study.yaml (which computes them) is the intended path.
+# The gains here are the design's result copied from SPEC.md's recomputation, for runs without the
+# study; `make firmware` generates from examples/rig-1dof/study.yaml, which computes them.
 design:
   sample_time_s: 0.01
   gain_unit: us_per_deg

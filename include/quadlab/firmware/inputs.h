@@ -1,7 +1,10 @@
 // What `quadlab firmware` and `quadlab pil` read: a design for the firmware and the rig plant that
 // closes the loop around it.
 //
-// File format (YAML, docs/firmware.md):
+// Either a rig study file (`study: rig-1dof`): the study is run and its design taken from its
+// results ("design": K, K_r — pole placement on the model as published, θ in degrees), with its
+// base signal, limits and controller sample time and the as-published model as the plant; or a
+// plain file (YAML, docs/firmware.md):
 //   design: {...}   the FirmwareDesign fields (design_from_config, design.h)
 //   plant:          the linear rig model ẋ = A·x + B·(u − u0) + [0; d]
 //     A: [[0, 1], [0, 0]]
@@ -25,7 +28,8 @@ struct FirmwareInputs {
   std::shared_ptr<const RigPlant> plant;
 };
 
-/// Reads the file. Throws InputError "FILE:LINE:COL: key ..." on any problem.
+/// Reads the file. Throws InputError "FILE:LINE:COL: key ..." on any problem (for a study, the
+/// study's own errors), NumericalError if the study's design fails.
 FirmwareInputs load_inputs(const std::string& path);
 
 }  // namespace quadlab::firmware

@@ -353,14 +353,61 @@ void validate_figure(const Figure& fig) {
   }
 }
 
-std::string gnuplot_data(const Figure& fig) {
+namespace {
+
+// Indices of the points of `s` handed to gnuplot (see gnuplot_data).
+std::vector<std::size_t> thinned(const Series& s, bool three_d, std::size_t max_points) {
+  const std::size_t n = s.x.size();
+  if (max_points > 0) max_points = std::max<std::size_t>(max_points, 16);
+  std::vector<std::size_t> idx;
+  if (s.style == SeriesStyle::kStep && n > 2) {
+    idx.push_back(0);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      if (!(s.y[k] == s.y[k - 1] && s.y[k] == s.y[k + 1])) idx.push_back(k);
+    }
+    idx.push_back(n - 1);
+  } else {
+    idx.resize(n);
+    for (std::size_t k = 0; k < n; ++k) idx[k] = k;
+  }
+  if (max_points == 0 || idx.size() <= max_points) return idx;
+  const bool monotone = std::is_sorted(s.x.begin(), s.x.end());
+  const bool points_only = s.style == SeriesStyle::kPoints || s.style == SeriesStyle::kBars;
+  std::vector<std::size_t> out;
+  if (!three_d && monotone && !points_only && max_points >= 8) {
+    const std::size_t buckets = max_points / 4;
+    const std::size_t m = idx.size();
+    for (std::size_t b = 0; b < buckets; ++b) {
+      const std::size_t lo = b * m / buckets, hi = (b + 1) * m / buckets;  // [lo, hi)
+      if (lo >= hi) continue;
+      std::size_t imin = lo, imax = lo;
+      for (std::size_t j = lo; j < hi; ++j) {
+        if (s.y[idx[j]] < s.y[idx[imin]]) imin = j;
+        if (s.y[idx[j]] > s.y[idx[imax]]) imax = j;
+      }
+      std::size_t keep[4] = {lo, std::min(imin, imax), std::max(imin, imax), hi - 1};
+      for (std::size_t j : keep) {
+        if (out.empty() || out.back() != idx[j]) out.push_back(idx[j]);
+      }
+    }
+  } else {
+    const std::size_t stride = (idx.size() + max_points - 2) / (max_points - 1);
+    for (std::size_t j = 0; j < idx.size(); j += std::max<std::size_t>(stride, 1)) out.push_back(idx[j]);
+    if (out.back() != idx.back()) out.push_back(idx.back());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string gnuplot_data(const Figure& fig, std::size_t max_points) {
   std::string d;
   bool first = true;
   for (const auto& sp : fig.subplots) {
     for (const auto& s : sp.series) {
       if (!first) d += "\n\n";
       first = false;
-      for (std::size_t k = 0; k < s.x.size(); ++k) {
+      for (std::size_t k : thinned(s, sp.three_d, max_points)) {
         d += num(s.x[k]);
         d += ' ';
         d += num(s.y[k]);
@@ -549,7 +596,7 @@ RenderedFigure render_figure(const Figure& fig, const std::filesystem::path& ste
     const fs::path script = tmp.path() / "figure.gp";
     const fs::path svg = tmp.path() / "figure.svg";
     const fs::path png = tmp.path() / "figure.png";
-    io::write_file_atomic(data, gnuplot_data(fig));
+    io::write_file_atomic(data, gnuplot_data(fig, opt.max_points_per_series));
 
     const int rows = (static_cast<int>(fig.subplots.size()) + std::min<int>(fig.columns, static_cast<int>(fig.subplots.size())) - 1) /
                      std::min<int>(fig.columns, static_cast<int>(fig.subplots.size()));

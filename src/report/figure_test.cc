@@ -329,6 +329,55 @@ TEST(Figure, EmptyOrNonFiniteDataIsAnInputErrorNotAnEmptyPlot) {
   EXPECT_THROW(pole_zero_subplot({{"none", {}, {}, ""}}, PlaneKind::kContinuous), InputError);
 }
 
+// Rows of block `block` of a gnuplot data file (blocks separated by two blank lines).
+std::vector<std::pair<double, double>> data_block(const std::string& data, std::size_t block) {
+  std::vector<std::pair<double, double>> rows;
+  std::size_t b = 0, pos = 0;
+  while (b < block) {
+    pos = data.find("\n\n\n", pos);
+    if (pos == std::string::npos) return rows;
+    pos += 3;
+    ++b;
+  }
+  std::istringstream in(data.substr(pos, data.find("\n\n\n", pos) - pos));
+  double x, y;
+  while (in >> x >> y) rows.emplace_back(x, y);
+  return rows;
+}
+
+TEST(Figure, LongSeriesAreThinnedForGnuplotButNotInTheCsv) {
+  const int n = 100000;
+  std::vector<double> t(n), y(n), u(n);
+  for (int k = 0; k < n; ++k) {
+    t[k] = 1e-4 * k;
+    y[k] = std::sin(2.0 * std::numbers::pi * t[k]) + (k == 54321 ? 3.0 : 0.0);  // one-sample spike
+    u[k] = std::floor(t[k]);  // a staircase held over 10000 samples
+  }
+  Figure f;
+  f.title = "long";
+  f.subplots.push_back(time_subplot(t, {{"y", y}, {"u", u, SeriesStyle::kStep}}, "y [-]"));
+  const std::string data = gnuplot_data(f, 4000);
+  const auto line = data_block(data, 0);
+  const auto step = data_block(data, 1);
+  EXPECT_LE(line.size(), 4000u);
+  EXPECT_GE(line.size(), 2000u);
+  double ymax = -1e9, ymin = 1e9;
+  for (const auto& [x, v] : line) {
+    ymax = std::max(ymax, v);
+    ymin = std::min(ymin, v);
+  }
+  EXPECT_EQ(ymax, y[54321]) << "the spike survives the thinning";
+  EXPECT_EQ(ymin, *std::min_element(y.begin(), y.end()));
+  EXPECT_EQ(line.front().first, t.front());
+  EXPECT_EQ(line.back().first, t.back());
+  // The staircase keeps exactly its corners: first, last, and both ends of each of the 9 jumps.
+  EXPECT_EQ(step.size(), 2u + 2u * 9u);
+  EXPECT_EQ(data_block(gnuplot_data(f), 0).size(), static_cast<std::size_t>(n));  // 0 = all points
+  const auto r = render_figure(f, out_dir() / "long_series");
+  std::string header;
+  EXPECT_EQ(parse_csv(slurp(r.csv), &header).size(), 2u * n);
+}
+
 // A stand-in gnuplot (a shell script) for the failure paths.
 fs::path fake_gnuplot(const std::string& name, const std::string& body) {
   const fs::path p = out_dir() / name;

@@ -152,6 +152,9 @@ struct RenderOptions {
   bool png = true;
   bool csv = true;
   double png_scale = 1.0;  ///< PNG size = SVG size × png_scale (e.g. 2 for print)
+  /// Largest number of points of one series handed to gnuplot (0 = all). Longer series are
+  /// thinned without visible change (see gnuplot_data); the CSV always has every point.
+  std::size_t max_points_per_series = 4000;
 };
 
 /// The files render_figure wrote (empty path = not requested).
@@ -180,8 +183,13 @@ std::string figure_csv(const Figure& fig);
 std::string gnuplot_commands(const Figure& fig, const std::string& data_file);
 
 /// The gnuplot data file of `fig`: one block per series (in subplot order) separated by two
-/// blank lines, so that block k is `index k`.
-std::string gnuplot_data(const Figure& fig);
+/// blank lines, so that block k is `index k`. With `max_points` > 0, a longer series is thinned
+/// to at most that many points: a kStep series first loses the points that repeat both
+/// neighbours' value (lossless); a 2-D series with non-decreasing x keeps, per bucket of
+/// consecutive points, the first, last, minimum and maximum (max_points / 4 buckets — more than
+/// the axes have pixels, so the drawn envelope, peaks included, is unchanged); other series keep
+/// every k-th point and the last.
+std::string gnuplot_data(const Figure& fig, std::size_t max_points = 0);
 
 /// Renders `fig` to `<stem>.svg`, `<stem>.png` and `<stem>.csv` (as selected in `opt`); creates
 /// missing directories. `stem` is a path without extension, e.g. out/1dof/fig15_step.

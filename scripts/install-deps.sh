@@ -17,6 +17,8 @@ packages=(
   libbenchmark-dev     # benchmarks under bench/
   gnuplot-nox          # figures (SVG/PNG) for the reports
   nodejs               # runs the report browser test (tests/report/browser_check.mjs, playwright-core)
+  pybind11-dev python3-dev python3-numpy  # Python bindings (python/): module build, numpy arrays, Python tests
+  doxygen              # API reference (make docs, docs/Doxyfile), warning-free check
   gcc-avr binutils-avr avr-libc arduino-core-avr  # make firmware: the rig's ATmega328P sketch (avr-g++, Debian's Arduino core + Wire)
   simavr libsimavr-dev libsimavrparts1  # quadlab pil: the firmware processor-in-the-loop on a simulated ATmega328P
 )

@@ -4,7 +4,7 @@
 PRESET ?= release
 BIN := build/$(PRESET)/bin/quadlab
 
-.PHONY: all deps build test run bench fuzz firmware clean
+.PHONY: all deps build test run bench fuzz firmware docs clean
 
 all: build
 
@@ -36,6 +36,10 @@ fuzz:
 FIRMWARE_DESIGN ?= examples/rig-1dof/study.yaml
 firmware: build
 	@bash firmware/make-firmware.sh $(BIN) $(FIRMWARE_DESIGN) out/firmware
+
+# API reference (Doxygen over include/, docs/Doxyfile) into build/docs/html; fails on any warning.
+docs: deps
+	@bash docs/doxygen_check.sh build/docs
 
 clean:
 	rm -rf build out

@@ -15,6 +15,7 @@ build=${1:-$here/build/release}
 bench="$build/bench/lti_bench"
 [[ -x "$bench" ]] || { echo "compare_lti.sh: $bench not found (build the lti_bench target)" >&2; exit 2; }
 
+echo "load average: $(cut -d" " -f1-3 /proc/loadavg) on $(nproc) cores"
 echo "== quadlab ($bench)"
 "$bench" --benchmark_filter='BM_C2dZoh_16x4|BM_LsimZoh_16x6_20001|BM_LsimFoh_16x6_20001' \
   --benchmark_min_time=1 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null |
@@ -33,7 +34,7 @@ if command -v octave-cli >/dev/null; then
     A = 2*rand(16) - 1; A = A - (max(real(eig(A))) + 1)*eye(16);
     sys = ss(A, 2*rand(16,6) - 1, 2*rand(6,16) - 1, zeros(6,6));
     t = transpose(0:1e-3:20); u = sin(t * (1:6));
-    lsim(sys, u, t);
+    y = lsim(sys, u, t);  % warm-up (with an output: no plot)
     n = 10; t0 = cputime; for i = 1:n, y = lsim(sys, u, t); end
     printf("  lsim 16x6, 20001 samples           cpu %.1f ms\n", (cputime - t0)/n*1e3);
   ' 2>&1 | grep -v "execution_exception"

@@ -41,22 +41,12 @@ StepMaps discretize_step(const Matrix& A, const Matrix& B, double h, InputHold h
   return {E.topLeftCorner(nx, nx), G1 - G2, G2};
 }
 
-// X.col(k+1) += Phi · X.col(k) for k = 0 … N−2, column-major, without per-step allocation or
-// call overhead (the lsim inner loop: for 16 states this is 256 multiply-adds per sample).
+// X.col(k+1) += Phi · X.col(k) for k = 0 … N−2 (the lsim inner loop: for 16 states, 256
+// multiply-adds per sample). Eigen's matrix-vector kernel writing into the preallocated state
+// history: no allocation per step. (A hand-written column loop measured 2.9× slower than this, and
+// 1.6× slower even with an AVX2/FMA clone, on the project machine.)
 void recurse(const Matrix& Phi, Matrix& X) {
-  const Eigen::Index n = Phi.rows();
-  const Eigen::Index N = X.cols();
-  const double* __restrict P = Phi.data();
-  double* x = X.data();
-  for (Eigen::Index k = 0; k + 1 < N; ++k) {
-    const double* __restrict xk = x + k * n;
-    double* __restrict xn = x + (k + 1) * n;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double a = xk[j];
-      const double* __restrict c = P + j * n;
-      for (Eigen::Index i = 0; i < n; ++i) xn[i] += c[i] * a;
-    }
-  }
+  for (Eigen::Index k = 0; k + 1 < X.cols(); ++k) X.col(k + 1).noalias() += Phi * X.col(k);
 }
 
 // Steps equal within this relative tolerance share one discretization.

@@ -402,7 +402,10 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
     return std::make_pair(run, y);
   };
 
-  // Scenarios.
+  // Scenarios. Linear responses by lsim with a first-order hold: exact for the ramp, and the
+  // sine's interpolation error is O(dt²).
+  lti::LsimOptions foh;
+  foh.hold = lti::InputHold::kFoh;
   Json step = Json::object(), ramp = Json::object(), sine = Json::object(), reqs = Json::array();
   for (Channel c : s.channels) {
     const int ci = static_cast<int>(c);
@@ -413,7 +416,24 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
 
     // Step: linear single loop (exact), nonlinear plant (normalized by the amplitude).
     lti::StepInfoOptions so;
-    const lti::StepInfo lin_step = lti::step_info(cl, m.input, m.output, so);
+    lti::StepInfo lin_step = lti::step_info(cl, m.input, m.output, so);
+    if (!lin_step.rise_time_s) {
+      // φ, θ: the loop keeps two marginal modes (uncontrollable vx − g·dθ, vy + g·dφ) that the
+      // reference excites, so the response has no DC gain to settle to. Measure the simulated
+      // step against the reference value 1, which the integrator enforces (SPEC.md's numbers).
+      const double dt = 1e-3;
+      const long n = std::lround(s.step_duration_s / dt) + 1;
+      const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
+      const lti::TimeResponse resp = lti::step(cl, m.input, t);
+      lti::DataStepInfoOptions o;
+      o.y_initial = 0.0;
+      o.y_final = 1.0;
+      o.step_time_s = 0.0;
+      lin_step = lti::step_info(t, Vector(resp.y.row(m.output).transpose()), o);
+      lin_step.notes.push_back(fmt::format(
+          "marginal (uncontrollable) modes: metrics of the simulated step over {} s against the reference "
+          "value 1; maximum of the response {:.6g}", s.step_duration_s, resp.y.row(m.output).maxCoeff()));
+    }
     Json js = step_json(lin_step);
     const std::optional<double> computed[5] = {lin_step.delay_time_s, lin_step.rise_time_0to100_s,
                                                lin_step.peak_time_s, lin_step.overshoot_percent,
@@ -461,7 +481,7 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
       const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
       Matrix u = Matrix::Zero(cl.nu(), n);
       u.row(m.input) = t.transpose();
-      const auto resp = lti::lsim(cl, u, t);
+      const auto resp = lti::lsim(cl, u, t, foh);
       const long ia = std::lround(s.ramp_lag_time_s / dt);
       const double lag_at = t[ia] - resp.y(m.output, ia);
       const double lag_end = t[n - 1] - resp.y(m.output, n - 1);
@@ -495,7 +515,7 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
       const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
       Matrix u = Matrix::Zero(cl.nu(), n);
       for (long k = 0; k < n; ++k) u(m.input, k) = std::sin(w * t[k]);
-      const auto resp = lti::lsim(cl, u, t);
+      const auto resp = lti::lsim(cl, u, t, foh);
       const Vector y = resp.y.row(m.output).transpose();
       const SineFit f = fit_sine(t, y, w, T - 5 * period, 1.0);
       Json jsn{{"omega", w},

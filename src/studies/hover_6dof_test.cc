@@ -138,6 +138,14 @@ TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
   EXPECT_NEAR(r["sine"]["psi"]["phase_lag"].get<double>(), 0.75896, 1e-3);
   EXPECT_NEAR(r["sine"]["z"]["phase_lag"].get<double>(), 0.45980, 1e-3);
   EXPECT_NEAR(r["sine"]["x"]["phase_lag"].get<double>(), 0.34652, 1e-3);
+  // φ, θ step rows (SPEC: delay 0.1473 / 0.1286, rise 10–90 % 0.2441 / 0.2435, settling
+  // 0.4465 / 0.4333, never reaching 100 %); 1 ms samples, crossings interpolated: 2e-4.
+  EXPECT_NEAR(r["step"]["phi"]["DelayTime"].get<double>(), 0.1473, 2e-4);
+  EXPECT_NEAR(r["step"]["phi"]["RiseTime"].get<double>(), 0.2441, 2e-4);
+  EXPECT_NEAR(r["step"]["phi"]["SettlingTime"].get<double>(), 0.4465, 2e-4);
+  EXPECT_TRUE(r["step"]["phi"]["RiseTime0to100"].is_null());
+  EXPECT_NEAR(r["step"]["theta"]["DelayTime"].get<double>(), 0.1286, 2e-4);
+  EXPECT_NEAR(r["step"]["theta"]["SettlingTime"].get<double>(), 0.4333, 2e-4);
   // Step rows: x rise 0–100 % and peak time reproduced, delay not.
   EXPECT_TRUE(r["step"]["x"]["reproduced"]["RiseTime0to100"].get<bool>());
   EXPECT_FALSE(r["step"]["x"]["reproduced"]["DelayTime"].get<bool>());

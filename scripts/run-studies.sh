@@ -21,11 +21,21 @@ for sys in "$here"/examples/systems/*.json; do
   name=$(basename "$sys" .json)
   run "systems/$name.poles" lti poles --in "$sys"
   run "systems/$name.ctrb" lti ctrb --in "$sys"
+  # LTI core (issue 2): discretizations, step response and step metrics of each example system.
+  for method in zoh tustin foh; do
+    run "systems/$name.c2d-$method-10ms" lti c2d --in "$sys" --method "$method" --ts 0.01
+  done
+  run "systems/$name.step" lti step --in "$sys"
+  run "systems/$name.stepinfo" lti stepinfo --in "$sys"
 done
 
 echo "quadlab: rig-1dof study (thesis 000)"
 "$bin" run "$here/examples/rig-1dof/study.yaml" --out "$out/rig-1dof" > /dev/null
 echo "  wrote $out/rig-1dof/results.json"
+
+echo "quadlab: hover-6dof study (thesis 001)"
+"$bin" run "$here/examples/hover-6dof/study.yaml" --out "$out/hover-6dof" > /dev/null
+echo "  wrote $out/hover-6dof/results.json"
 
 # Last: the index page linking every OUT/*/report.html written above (report_commands.cc).
 echo "quadlab: report index"

@@ -75,6 +75,54 @@ void upper_solve_shifted(const ComplexMatrix& T, Complex shift, Eigen::VectorXcd
 
 }  // namespace
 
+ComplexSchurOfReal complex_schur_of_real(const Eigen::Ref<const Matrix>& M) {
+  const Index n = M.rows();
+  ComplexSchurOfReal r;
+  if (n == 0) {
+    r.T.resize(0, 0);
+    r.U.resize(0, 0);
+    return r;
+  }
+  // Real Schur form in real arithmetic (several times faster than Eigen's ComplexSchur), then
+  // each standardized 2×2 block is triangularized by one complex Givens rotation (MATLAB's
+  // rsf2csf algorithm).
+  Eigen::RealSchur<Matrix> rs(M);
+  if (rs.info() != Eigen::Success) throw NumericalError("real Schur form did not converge");
+  r.T = rs.matrixT().cast<Complex>();
+  r.U = rs.matrixU().cast<Complex>();
+  ComplexMatrix& T = r.T;
+  ComplexMatrix& U = r.U;
+  for (Index m = n - 1; m >= 1; --m) {
+    if (T(m, m - 1) == Complex(0.0)) continue;
+    const Index k = m - 1;
+    // Eigenvalue of the 2×2 block minus T(m, m).
+    const Complex a = T(k, k), b = T(k, m), c = T(m, k), d = T(m, m);
+    const Complex tr = a + d, det = a * d - b * c;
+    const Complex disc = std::sqrt(tr * tr / 4.0 - det);
+    const Complex mu = tr / 2.0 + disc - d;
+    const double rr = std::hypot(std::abs(mu), std::abs(c));
+    const Complex cs = mu / rr, sn = c / rr;
+    // G = [conj(cs) sn; −sn cs]; rows k, m of T (columns k..n−1) ← G·T.
+    for (Index j = k; j < n; ++j) {
+      const Complex x = T(k, j), y = T(m, j);
+      T(k, j) = std::conj(cs) * x + sn * y;
+      T(m, j) = -sn * x + cs * y;
+    }
+    // Columns k, m of T (rows 0..m) and of U ← ·Gᴴ, Gᴴ = [cs −conj(sn); conj(sn) conj(cs)].
+    auto right = [&](ComplexMatrix& X, Index rows) {
+      for (Index i = 0; i < rows; ++i) {
+        const Complex x = X(i, k), y = X(i, m);
+        X(i, k) = x * cs + y * std::conj(sn);
+        X(i, m) = -x * std::conj(sn) + y * std::conj(cs);
+      }
+    };
+    right(T, m + 1);
+    right(U, n);
+    T(m, k) = 0.0;
+  }
+  return r;
+}
+
 Index reorder_complex_schur(ComplexMatrix& T, ComplexMatrix& U,
                             const std::function<bool(Complex)>& leading) {
   const Index n = T.rows();
@@ -95,10 +143,9 @@ OrderedSchur ordered_complex_schur(const Eigen::Ref<const Matrix>& M,
   }
   OrderedSchur r;
   if (M.rows() == 0) return r;
-  Eigen::ComplexSchur<ComplexMatrix> cs(M.cast<Complex>());
-  if (cs.info() != Eigen::Success) throw NumericalError("complex Schur form did not converge");
-  r.T = cs.matrixT();
-  r.U = cs.matrixU();
+  ComplexSchurOfReal cs = complex_schur_of_real(M);
+  r.T = std::move(cs.T);
+  r.U = std::move(cs.U);
   r.n_leading = reorder_complex_schur(r.T, r.U, leading);
   return r;
 }
@@ -111,13 +158,10 @@ Matrix solve_sylvester(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const
                                  A.rows(), A.cols(), B.rows(), B.cols(), C.rows(), C.cols()));
   }
   if (n == 0 || m == 0) return Matrix::Zero(n, m);
-  Eigen::ComplexSchur<ComplexMatrix> sa(A.cast<Complex>()), sb(B.cast<Complex>());
-  if (sa.info() != Eigen::Success || sb.info() != Eigen::Success) {
-    throw NumericalError("Sylvester equation: complex Schur form did not converge");
-  }
-  const ComplexMatrix& Ta = sa.matrixT();
-  const ComplexMatrix& Tb = sb.matrixT();
-  const ComplexMatrix F = sa.matrixU().adjoint() * C.cast<Complex>() * sb.matrixU();
+  const ComplexSchurOfReal sa = complex_schur_of_real(A), sb = complex_schur_of_real(B);
+  const ComplexMatrix& Ta = sa.T;
+  const ComplexMatrix& Tb = sb.T;
+  const ComplexMatrix F = sa.U.adjoint() * C.cast<Complex>() * sb.U;
   // Ta·Y + Y·Tb = F, column j: (Ta + tb_jj I) y_j = f_j − Σ_{k<j} y_k tb_kj.
   const double tiny = 100.0 * std::numeric_limits<double>::epsilon() *
                       (A.norm() + B.norm() + std::numeric_limits<double>::min());
@@ -128,7 +172,7 @@ Matrix solve_sylvester(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const
     upper_solve_shifted(Ta, Tb(j, j), rhs, tiny, "Sylvester equation");
     Y.col(j) = rhs;
   }
-  return (sa.matrixU() * Y * sb.matrixU().adjoint()).real();
+  return (sa.U * Y * sb.U.adjoint()).real();
 }
 
 Matrix solve_lyapunov(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& Q) {
@@ -140,10 +184,9 @@ Matrix solve_lyapunov(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const 
   if (n == 0) return Matrix(0, 0);
   // One Schur form serves both sides: A = U T Uᴴ, Aᵀ = U Tᴴ Uᴴ (A real), so with Y = Uᴴ X U:
   // Tᴴ Y + Y T = −Uᴴ Q U; column j: (Tᴴ + t_jj I) y_j = f_j − Σ_{k<j} y_k t_kj (lower triangular).
-  Eigen::ComplexSchur<ComplexMatrix> cs(A.cast<Complex>());
-  if (cs.info() != Eigen::Success) throw NumericalError("Lyapunov equation: Schur form did not converge");
-  const ComplexMatrix& T = cs.matrixT();
-  const ComplexMatrix& U = cs.matrixU();
+  const ComplexSchurOfReal cs = complex_schur_of_real(A);
+  const ComplexMatrix& T = cs.T;
+  const ComplexMatrix& U = cs.U;
   const ComplexMatrix F = -(U.adjoint() * Q.cast<Complex>() * U);
   const double tiny = 100.0 * std::numeric_limits<double>::epsilon() *
                       (2.0 * A.norm() + std::numeric_limits<double>::min());
@@ -178,13 +221,10 @@ Matrix solve_stein(const Eigen::Ref<const Matrix>& M, const Eigen::Ref<const Mat
                                  M.rows(), M.cols(), N.rows(), N.cols(), C.rows(), C.cols()));
   }
   if (n == 0 || m == 0) return Matrix::Zero(n, m);
-  Eigen::ComplexSchur<ComplexMatrix> sm(M.cast<Complex>()), sn(N.cast<Complex>());
-  if (sm.info() != Eigen::Success || sn.info() != Eigen::Success) {
-    throw NumericalError("Stein equation: complex Schur form did not converge");
-  }
-  const ComplexMatrix& Tm = sm.matrixT();
-  const ComplexMatrix& Tn = sn.matrixT();
-  const ComplexMatrix F = sm.matrixU().adjoint() * C.cast<Complex>() * sn.matrixU();
+  const ComplexSchurOfReal sm = complex_schur_of_real(M), sn = complex_schur_of_real(N);
+  const ComplexMatrix& Tm = sm.T;
+  const ComplexMatrix& Tn = sn.T;
+  const ComplexMatrix F = sm.U.adjoint() * C.cast<Complex>() * sn.U;
   // Y − Tm Y Tn = F, column j: (I − tn_jj Tm) y_j = f_j + Tm Σ_{k<j} y_k tn_kj.
   const double tiny = 100.0 * std::numeric_limits<double>::epsilon() *
                       (1.0 + M.norm() * N.norm());
@@ -207,7 +247,7 @@ Matrix solve_stein(const Eigen::Ref<const Matrix>& M, const Eigen::Ref<const Mat
     }
     Y.col(j) = rhs;
   }
-  return (sm.matrixU() * Y * sn.matrixU().adjoint()).real();
+  return (sm.U * Y * sn.U.adjoint()).real();
 }
 
 Matrix solve_discrete_lyapunov(const Eigen::Ref<const Matrix>& A,

@@ -23,6 +23,15 @@ struct OrderedSchur {
   Eigen::Index n_leading = 0;
 };
 
+/// Complex Schur form M = U·T·Uᴴ of a real square matrix: Eigen's RealSchur (real arithmetic),
+/// then each 2×2 block of complex-conjugate eigenvalues triangularized by one complex Givens
+/// rotation (the algorithm of MATLAB's rsf2csf). Throws NumericalError if QR does not converge.
+struct ComplexSchurOfReal {
+  ComplexMatrix T;
+  ComplexMatrix U;
+};
+ComplexSchurOfReal complex_schur_of_real(const Eigen::Ref<const Matrix>& M);
+
 /// Complex Schur form of the real square matrix M, reordered by `leading`.
 /// Throws InputError if M is not square, NumericalError if the QR iteration does not converge.
 OrderedSchur ordered_complex_schur(const Eigen::Ref<const Matrix>& M,

@@ -26,12 +26,13 @@ class ComplementaryFilter {
     angle_deg_ = alpha_ * (angle_deg_ + rate_deg_s * dt_s_) + one_minus_alpha_ * accel_angle_deg;
     return angle_deg_;
   }
-  /// The same update with the rate as a raw gyro count (131 LSB per °/s) and the
-  /// accelerometer angle [°]: α·Δt/131 and 1 − α are folded into constants in reset().
-  float update_scaled(float gyro_lsb, float accel_angle_deg) {
-    angle_deg_ = alpha_ * angle_deg_ + alpha_dt_per_lsb_ * gyro_lsb + one_minus_alpha_ * accel_angle_deg;
+  /// The same update with the rate as a raw gyro count (131 LSB per °/s) and the accelerometer
+  /// angle already multiplied by 1 − α [°] (α·Δt/131 is folded into a constant in reset()).
+  float update_scaled(float gyro_lsb, float weighted_accel_angle_deg) {
+    angle_deg_ = alpha_ * angle_deg_ + alpha_dt_per_lsb_ * gyro_lsb + weighted_accel_angle_deg;
     return angle_deg_;
   }
+  float one_minus_alpha() const { return one_minus_alpha_; }
   float angle_deg() const { return angle_deg_; }
 
  private:

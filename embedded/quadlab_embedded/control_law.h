@@ -16,9 +16,10 @@
 // design's SI gains once (include/quadlab/firmware/design.h).
 //
 // The cost is kept low for the 8-bit AVR without changing the result beyond float rounding:
-// base_i + Kr_i·r is recomputed only when the reference changes, the law runs in timer ticks
+// base_i + Kr_i·r is computed once per schedule segment in reset(), the law runs in timer ticks
 // (gains scaled once by the power of two ticks_per_us: exact), the accelerometer angle needs one
-// square root and one division (fast_math.h), and nothing is converted for the log inside the step.
+// square root and one division (fast_math.h) and comes out already weighted by 1 − α, the gyro
+// scale 1/131 is folded into the gains, and nothing is converted for the log inside the step.
 #ifndef QUADLAB_EMBEDDED_CONTROL_LAW_H
 #define QUADLAB_EMBEDDED_CONTROL_LAW_H
 
@@ -90,9 +91,18 @@ class RigController {
     max_rounded_ = max_ticks_ + 0.5f;
     min_ticks_int_ = static_cast<int32_t>(min_rounded_);
     max_ticks_int_ = static_cast<int32_t>(max_rounded_);
+    atan_ = atan_coefficients(filter_.one_minus_alpha());
+    // base_i + Kr_i·r for every segment, once (in ticks, + 0.5 for the rounding below).
+    for (uint8_t k = 0; k < params->schedule.count; ++k) {
+      const float r = params->schedule.segments[k].value_deg;
+      for (uint8_t i = 0; i < 2; ++i) {
+        segment_offsets_[k][i] = scale_ * (params->base_us[i] + params->k_ref_us_per_deg[i] * r) + 0.5f;
+      }
+    }
     bool changed = false;
-    reference_deg_ = schedule_.at_step(0, &changed);
-    update_offsets();
+    schedule_.at_step(0, &changed);
+    offset_ticks_[0] = segment_offsets_[schedule_.index()][0];
+    offset_ticks_[1] = segment_offsets_[schedule_.index()][1];
   }
 
   /// One control step with the sample read at time k·Ts; advances k.
@@ -101,12 +111,13 @@ class RigController {
     // The gyro scale 1/131 is folded into the filter's and the law's rate gains (reset()), so the
     // raw count is used directly; the rate in °/s is computed for the log only (rate_deg_s()).
     const float gyro = static_cast<float>(s.gyro[1]);
-    const float angle = filter_.update_scaled(gyro, mpu6050::accel_pitch_deg(s));
+    const float angle = filter_.update_scaled(gyro, mpu6050::accel_pitch_scaled(s, atan_));
     bool changed = false;
     const float r = schedule_.at_step(step_, &changed);
     if (changed) {
-      reference_deg_ = r;
-      update_offsets();
+      const uint8_t seg = schedule_.index();
+      offset_ticks_[0] = segment_offsets_[seg][0];
+      offset_ticks_[1] = segment_offsets_[seg][1];
     }
     // The law runs in timer ticks: every µs quantity was scaled once by ticks_per_us, a power of
     // two, so the result is the law in µs followed by an exact scaling. Saturation compares the
@@ -145,17 +156,13 @@ class RigController {
   float integral_deg_s() const { return integral_deg_s_; }
 
  private:
-  void update_offsets() {
-    for (uint8_t i = 0; i < 2; ++i) {
-      offset_ticks_[i] = scale_ * (p_->base_us[i] + p_->k_ref_us_per_deg[i] * reference_deg_) + 0.5f;
-    }
-  }
 
   const ControllerParams* p_ = 0;
   ComplementaryFilter filter_;
   ScheduleCursor schedule_;
   uint32_t step_ = 0;
-  float reference_deg_ = 0.0f;
+  AtanCoefficients atan_ = {{0.0f, 0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, 0.0f};  // × (1 − α)
+  float segment_offsets_[kMaxScheduleSegments][2] = {};
   float scale_ = 2.0f;  // ticks per µs
   float offset_ticks_[2] = {0.0f, 0.0f};
   float k_angle_ticks_[2] = {0.0f, 0.0f};

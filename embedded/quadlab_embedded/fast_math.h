@@ -34,15 +34,30 @@ inline float float_from_bits(uint32_t u) {
   return x;
 }
 
-/// atan2(y, x) in degrees, in [−180°, 180°]; atan2_deg(±0, ±0) = 0. Error ≤ 2e-5° (see above).
+/// Coefficients of the arctangent, all multiplied by one scale factor (1 for degrees). The control
+/// step uses the set scaled by the filter weight 1 − α, which saves a multiplication per step.
+struct AtanCoefficients {
+  float c[4];   ///< polynomial (see above) × scale
+  float q45;    ///< 45° × scale
+  float q90;    ///< 90° × scale
+  float q180;   ///< 180° × scale
+};
+
+/// The coefficients × scale (rounded once to float).
+inline AtanCoefficients atan_coefficients(float scale) {
+  const AtanCoefficients k = {{5.729564251e+01f * scale, -1.908761373e+01f * scale,
+                               1.121908125e+01f * scale, -6.176356438e+00f * scale},
+                              45.0f * scale,
+                              90.0f * scale,
+                              180.0f * scale};
+  return k;
+}
+
+/// scale · atan2(y, x) in degrees for the coefficients of atan_coefficients(scale).
 /// y, x must not be NaN. The folding works on the bit patterns: |·| clears the sign bit, and two
 /// non-negative floats compare like their bit patterns as integers — cheap on an 8-bit CPU.
-inline float atan2_deg(float y, float x) {
+inline float atan2_scaled(float y, float x, const AtanCoefficients& k) {
   const float kTanPi8 = 0.41421356f;
-  const float kC0 = 5.729564251e+01f;
-  const float kC1 = -1.908761373e+01f;
-  const float kC2 = 1.121908125e+01f;
-  const float kC3 = -6.176356438e+00f;
   const uint32_t kSign = 0x80000000u;
   const uint32_t by = float_bits(y);
   const uint32_t bx = float_bits(x);
@@ -57,20 +72,25 @@ inline float atan2_deg(float y, float x) {
   if (b_bits == 0) return 0.0f;  // y = x = 0
   const float a = float_from_bits(a_bits);  // 0 ≤ a ≤ b
   const float b = float_from_bits(b_bits);
-  float offset = 0.0f;
-  float num = a;
-  float den = b;
-  if (a > kTanPi8 * b) {
-    num = a - b;
-    den = a + b;
-    offset = 45.0f;
+  float r;
+  if (a > kTanPi8 * b) {  // 45° + atan((a − b)/(a + b))
+    const float z = (a - b) / (a + b);
+    const float z2 = z * z;
+    r = k.q45 + z * (k.c[0] + z2 * (k.c[1] + z2 * (k.c[2] + z2 * k.c[3])));
+  } else {
+    const float z = a / b;
+    const float z2 = z * z;
+    r = z * (k.c[0] + z2 * (k.c[1] + z2 * (k.c[2] + z2 * k.c[3])));
   }
-  const float z = num / den;
-  const float z2 = z * z;
-  float r = offset + z * (kC0 + z2 * (kC1 + z2 * (kC2 + z2 * kC3)));
-  if (swapped) r = 90.0f - r;
-  if (bx & kSign) r = 180.0f - r;
+  if (swapped) r = k.q90 - r;
+  if (bx & kSign) r = k.q180 - r;
   return (by & kSign) ? -r : r;
+}
+
+/// atan2(y, x) in degrees, in [−180°, 180°]; atan2_deg(±0, ±0) = 0. Error ≤ 2e-5° (see above).
+inline float atan2_deg(float y, float x) {
+  const AtanCoefficients k = atan_coefficients(1.0f);  // folded at compile time
+  return atan2_scaled(y, x, k);
 }
 
 }  // namespace embedded

@@ -56,6 +56,14 @@ inline float accel_pitch_deg(const RawSample& s) {
   return atan2_deg(-static_cast<float>(s.accel[0]), sqrt_f(static_cast<float>(sum)));
 }
 
+/// The same angle times the scale of `k` (atan_coefficients): the control step uses 1 − α.
+inline float accel_pitch_scaled(const RawSample& s, const AtanCoefficients& k) {
+  const int32_t ay = s.accel[1];
+  const int32_t az = s.accel[2];
+  const uint32_t sum = static_cast<uint32_t>(ay * ay) + static_cast<uint32_t>(az * az);
+  return atan2_scaled(-static_cast<float>(s.accel[0]), sqrt_f(static_cast<float>(sum)), k);
+}
+
 }  // namespace mpu6050
 }  // namespace embedded
 }  // namespace quadlab

@@ -14,7 +14,7 @@
 namespace quadlab {
 namespace embedded {
 
-const uint8_t kMaxScheduleSegments = 16;
+const uint8_t kMaxScheduleSegments = 12;
 
 struct ScheduleSegment {
   float end_s;      ///< the segment holds up to and including this time [s]
@@ -41,6 +41,8 @@ class ScheduleCursor {
       end_steps_[i] = schedule_end_step(schedule->segments[i].end_s, sample_time_s);
     }
   }
+  /// Index of the current segment.
+  uint8_t index() const { return index_; }
   /// The reference [°] at step k; k must not decrease between calls. Sets *changed when the
   /// value may differ from the previous call's (a new segment was entered).
   float at_step(uint32_t k, bool* changed) {

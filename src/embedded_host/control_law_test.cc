@@ -127,14 +127,15 @@ TEST(ComplementaryFilter, IsTheThesisRecursion) {
     ref = 0.98 * (ref + rate * 0.01) + 0.02 * acc;
     EXPECT_NEAR(f.update(rate, acc), ref, 1e-5);
   }
-  // The folded update (raw gyro counts) is the same recursion within float rounding.
+  // The folded update (raw gyro counts, accelerometer angle pre-weighted by 1 − α) is the same
+  // recursion within float rounding.
   qe::ComplementaryFilter g;
   g.reset(0.98f, 0.01f);
   ref = 0.0;
   for (int k = 0; k < 300; ++k) {
     const int16_t raw = static_cast<int16_t>(1310.0 * std::sin(0.05 * k));
     ref = 0.98 * (ref + raw / 131.0 * 0.01) + 0.02 * 3.0;
-    EXPECT_NEAR(g.update_scaled(raw, 3.0f), ref, 1e-5);
+    EXPECT_NEAR(g.update_scaled(raw, g.one_minus_alpha() * 3.0f), ref, 1e-5);
   }
 }
 

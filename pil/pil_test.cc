@@ -74,10 +74,10 @@ TEST(Pil, TimingAndBudgets) {
   const auto& rep = r.report;
   EXPECT_NEAR(rep.loop_period_s, 0.01, 1e-6);
   EXPECT_LT(rep.loop_jitter_s, 20e-6);
-  // Cycle budget of the control step. Issue target: ≤ 4000 cycles; measured ≈ 5200 mean /
-  // 6500 max (docs/PERFORMANCE.md) — this guards against regressions until the target is met.
-  EXPECT_LT(rep.cycles_per_step_mean, 5600.0);
-  EXPECT_LT(rep.cycles_per_step_max, 7000.0);
+  // Cycle budget of the control step. Issue target: ≤ 4000 cycles, not met; measured 5001 mean /
+  // 5461 max (docs/PERFORMANCE.md) — this guards against regressions until the target is met.
+  EXPECT_LT(rep.cycles_per_step_mean, 5300.0);
+  EXPECT_LT(rep.cycles_per_step_max, 5800.0);
   EXPECT_LE(rep.flash_bytes, 16u * 1024u);
   EXPECT_LE(rep.ram_bytes, 1024u);
   // The ESC widths the modelled ESC measured are the law's 0.5 µs ticks inside the limits.

@@ -1,0 +1,93 @@
+// Command-line tests of the hover-6dof study (quadlab run) and the issue-8 benchmark command.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli_runner.h"
+
+namespace quadlab::testing {
+namespace {
+
+std::string bundled_study() {
+  std::ifstream f(source_path("examples/hover-6dof/study.yaml"));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Writes the bundled study with `from` replaced by `to` (and short settings) into a temp dir.
+std::string variant(const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string y = bundled_study();
+  for (const auto& [from, to] : edits) {
+    const auto p = y.find(from);
+    if (p == std::string::npos) ADD_FAILURE() << "missing " << from;
+    else y.replace(p, from.size(), to);
+  }
+  const std::string path = temp_dir() + "/study.yaml";
+  std::ofstream(path) << y;
+  return path;
+}
+
+const std::vector<std::pair<std::string, std::string>> kShort = {
+    {"step_duration_s: 10", "step_duration_s: 5"},
+    {"ramp_duration_s: 20", "ramp_duration_s: 12"},
+    {"sine_periods: 20", "sine_periods: 6"},
+    {"channels: [phi, theta, psi, x, y, z]", "channels: [phi, x, z]"},
+    {"circle_duration_s: 120", "circle_duration_s: 1"},
+    {"helix_duration_s: 120", "helix_duration_s: 1"},
+    {"complex_helix_duration_s: 250", "complex_helix_duration_s: 1"},
+    {"angles_deg: [1, 5, 10, 20, 30, 45, 60]", "angles_deg: [10]"},
+    {"positions_m: [0.1, 0.5, 1, 2, 5, 10]", "positions_m: [1]"}};
+
+TEST(CliHover, RunsShortStudyAndWritesResults) {
+  const std::string study = variant(kShort);
+  const std::string out = temp_dir() + "/out";
+  const auto r = run_cli("run " + study + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream f(out + "/results.json");
+  ASSERT_TRUE(f.good());
+  const auto j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["study"], "hover-6dof");
+  EXPECT_TRUE(j["loops"]["attitude"].contains("K"));
+  EXPECT_TRUE(j["step"]["x"].contains("RiseTime0to100"));
+  EXPECT_TRUE(std::ifstream(out + "/trajectories/helix.csv").good());
+}
+
+void expect_exit2(const std::vector<std::pair<std::string, std::string>>& edits, const std::string& needle) {
+  auto e = kShort;
+  e.insert(e.end(), edits.begin(), edits.end());
+  const auto r = run_cli("run " + variant(e) + " --out " + temp_dir() + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("study.yaml:"), std::string::npos) << r.err;
+}
+
+TEST(CliHover, NonPositiveMassOrInertiaIsExit2) {
+  expect_exit2({{"mass_kg: 1.03", "mass_kg: -1.03"}}, "mass_kg");
+  expect_exit2({{"Ixx_kg_m2: 0.01683", "Ixx_kg_m2: 0"}}, "Ixx_kg_m2");
+}
+
+TEST(CliHover, UnknownChannelIsExit2) { expect_exit2({{"channels: [phi, x, z]", "channels: [phi, w]"}}, "unknown channel 'w'"); }
+
+TEST(CliHover, UnknownTrajectoryIsExit2) {
+  expect_exit2({{"names: [circle, helix, complex-helix]", "names: [circle, lemniscate]"}}, "unknown trajectory 'lemniscate'");
+}
+
+TEST(CliHover, RotorLimitBelowHoverSpeedIsExit2) {
+  expect_exit2({{"max_speed_rad_s: 750", "max_speed_rad_s: 300"}}, "hover rotor speed");
+}
+
+TEST(CliHover, BenchSim6dofPrintsRateAndFinalState) {
+  const auto r = run_cli("bench sim6dof --steps 2000 --min-time 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_GT(j["steps_per_second"].get<double>(), 0.0);
+  ASSERT_EQ(j["final_state"].size(), 16u);
+  // After 2 s the helix reference has climbed 0.6 m; the vehicle follows (z < 0 is up).
+  EXPECT_LT(j["final_state"][2].get<double>(), -0.1);
+  EXPECT_EQ(run_cli("bench sim6dof --steps -5").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace quadlab::testing

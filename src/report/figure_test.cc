@@ -12,6 +12,7 @@
 
 #include "quadlab/core/error.h"
 #include "quadlab/report/plots.h"
+#include "report/figure_check.h"
 #include "report/xml_check.h"
 
 namespace quadlab::report {
@@ -165,6 +166,11 @@ TEST(Figure, TimeResponsesWithSubplotsRender) {
   const auto r = render_figure(f, out_dir() / "time_responses");
   check_rendered(f, r);
   EXPECT_EQ(r.svg.filename(), "time_responses.svg");
+  // The helper that study tests use agrees, and notices a missing or damaged file.
+  EXPECT_EQ(quadlab::testing::figure_files_problem(out_dir() / "time_responses"), "");
+  EXPECT_NE(quadlab::testing::figure_files_problem(out_dir() / "no_such_figure"), "");
+  std::ofstream(out_dir() / "damaged.svg") << "<svg><g></svg>";
+  EXPECT_NE(quadlab::testing::figure_files_problem(out_dir() / "damaged").find("does not match"), std::string::npos);
 }
 
 TEST(Figure, PoleZeroMapsRenderContinuousAndDiscrete) {

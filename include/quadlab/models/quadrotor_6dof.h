@@ -149,9 +149,11 @@ QUADLAB_ALWAYS_INLINE State6T<S> quadrotor_derivative(const QuadrotorParams& P, 
     dx[kPsi] = qs_rc / t.ctheta;
   }
   const double h = P.rotor_inertia_kg_m2 * P.gyro_rotor_speed_rad_s;  // Jr·Ω [kg·m²/s]
-  dx[kP] = (-q * r * (P.Izz_kg_m2 - P.Iyy_kg_m2) - q * h + u[kU2]) / P.Ixx_kg_m2;
-  dx[kQ] = (-p * r * (P.Ixx_kg_m2 - P.Izz_kg_m2) + p * h + u[kU3]) / P.Iyy_kg_m2;
-  dx[kR] = (-p * q * (P.Iyy_kg_m2 - P.Ixx_kg_m2) + u[kU4]) / P.Izz_kg_m2;
+  // Multiplications by the inverse inertias: the reciprocals do not depend on the state, so a
+  // simulator's critical path sees a multiply instead of a divide.
+  dx[kP] = (-q * r * (P.Izz_kg_m2 - P.Iyy_kg_m2) - q * h + u[kU2]) * (1.0 / P.Ixx_kg_m2);
+  dx[kQ] = (-p * r * (P.Ixx_kg_m2 - P.Izz_kg_m2) + p * h + u[kU3]) * (1.0 / P.Iyy_kg_m2);
+  dx[kR] = (-p * q * (P.Iyy_kg_m2 - P.Ixx_kg_m2) + u[kU4]) * (1.0 / P.Izz_kg_m2);
   return dx;
 }
 

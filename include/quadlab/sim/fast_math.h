@@ -44,15 +44,20 @@ inline void sincos_fast(double x, double& s, double& c) {
 #ifdef QUADLAB_SIM_VECTOR_TRIG
   // Both polynomials at once in one 2-lane vector (SSE2 on x86-64): same IEEE operations, half
   // the instructions.
+  // Estrin's scheme (pairs, then z², z⁴) keeps the dependency chain short: an RK4 step is a
+  // serial chain of stages, so latency, not instruction count, bounds the simulator.
   typedef double v2d __attribute__((vector_size(16)));
-  const v2d zz = {z, z};
-  v2d p = v2d{1.58969099521155010221e-10, -1.13596475577881948265e-11};
-  p = p * zz + v2d{-2.50507602534068634195e-08, 2.08757232129817482790e-09};
-  p = p * zz + v2d{2.75573137070700676789e-06, -2.75573143513906633035e-07};
-  p = p * zz + v2d{-1.98412698298579493134e-04, 2.48015872894767294178e-05};
-  p = p * zz + v2d{8.33333333332248946124e-03, -1.38888888888741095749e-03};
-  p = p * zz + v2d{-1.66666666666666324348e-01, 4.16666666666666019037e-02};
-  const v2d q = v2d{r * z, z * z} * p + v2d{r, 1.0 - 0.5 * z};
+  const double z2 = z * z;
+  const v2d zv = {z, z};
+  const v2d a = v2d{-1.66666666666666324348e-01, 4.16666666666666019037e-02} +
+                zv * v2d{8.33333333332248946124e-03, -1.38888888888741095749e-03};
+  const v2d b = v2d{-1.98412698298579493134e-04, 2.48015872894767294178e-05} +
+                zv * v2d{2.75573137070700676789e-06, -2.75573143513906633035e-07};
+  const v2d cc = v2d{-2.50507602534068634195e-08, 2.08757232129817482790e-09} +
+                 zv * v2d{1.58969099521155010221e-10, -1.13596475577881948265e-11};
+  const v2d z2v = {z2, z2};
+  const v2d p = (a + z2v * b) + (z2v * z2v) * cc;
+  const v2d q = v2d{r * z, z2} * p + v2d{r, 1.0 - 0.5 * z};
   ps = q[0];
   pc = q[1];
 #else

@@ -81,3 +81,20 @@ endif()
 
 # Firmware generator, AVR build tests and the processor-in-the-loop harness (issue 7).
 include(firmware/firmware.cmake)
+
+# Python bindings (issue 10, python/): built when pybind11 is found (scripts/install-deps.sh
+# installs pybind11-dev); not with the sanitizer preset (the module would need libasan preloaded).
+set(QUADLAB_PYTHON /usr/bin/python3 CACHE FILEPATH "Python for the bindings and their tests (Debian's, with numpy)")
+if(NOT QUADLAB_SANITIZE AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  set(PYTHON_EXECUTABLE ${QUADLAB_PYTHON})
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "quadlab: pybind11 not found; the Python bindings are not built (scripts/install-deps.sh)")
+  endif()
+endif()
+# C++ examples (issue 10, examples/cpp/): built with the project, each run and checked by ctest.
+if(EXISTS ${PROJECT_SOURCE_DIR}/examples/cpp/CMakeLists.txt)
+  add_subdirectory(examples/cpp)
+endif()

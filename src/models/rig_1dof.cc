@@ -67,23 +67,19 @@ double rig_commanded_thrust_N(const ThrustLine& m, const RigPlantOptions& o, dou
 
 RigState rig_dynamics(const Rig1DofParameters& p, const RigPlantOptions& o, const RigState& x,
                       const Eigen::Vector2d& pwm_us, double disturbance_N_m) {
-  const double c4 = rig_commanded_thrust_N(p.motor4, o, pwm_us(0));
-  const double c2 = rig_commanded_thrust_N(p.motor2, o, pwm_us(1));
-  RigState dx;
-  double f4 = c4, f2 = c2;
-  if (o.motor_lag) {
-    f4 = x(2);
-    f2 = x(3);
-    dx(2) = (c4 - x(2)) / o.motor_time_constant_s;
-    dx(3) = (c2 - x(3)) / o.motor_time_constant_s;
-  } else {
-    dx(2) = 0.0;
-    dx(3) = 0.0;
-  }
-  const double c = o.friction ? o.viscous_friction_N_m_s_per_rad : 0.0;
-  dx(0) = x(1);
-  dx(1) = (p.arm_length_m * (f4 - f2) - c * x(1) + disturbance_N_m) / p.inertia_kg_m2;
-  return dx;
+  return rig_dynamics_from_thrust(rig_coefficients(p, o), x,
+                                  rig_commanded_thrust_N(p.motor4, o, pwm_us(0)),
+                                  rig_commanded_thrust_N(p.motor2, o, pwm_us(1)), disturbance_N_m);
+}
+
+RigDynamicsCoefficients rig_coefficients(const Rig1DofParameters& p, const RigPlantOptions& o) {
+  RigDynamicsCoefficients k;
+  k.arm_over_inertia = p.arm_length_m / p.inertia_kg_m2;
+  k.friction_over_inertia = o.friction ? o.viscous_friction_N_m_s_per_rad / p.inertia_kg_m2 : 0.0;
+  k.inv_inertia = 1.0 / p.inertia_kg_m2;
+  k.motor_lag = o.motor_lag;
+  k.inv_motor_tau = o.motor_lag ? 1.0 / o.motor_time_constant_s : 0.0;
+  return k;
 }
 
 RigState rig_rest_state(const Rig1DofParameters& p, const RigPlantOptions& o,

@@ -126,6 +126,7 @@ RigTrace simulate_rig(const models::Rig1DofParameters& p, const models::RigPlant
   Eigen::Vector2d applied = base;   // signals on the motors
   Eigen::Vector2d pending = base;   // the delayed command
   bool pulse_done = !std::isfinite(r.pulse_time_s);
+  const models::RigDynamicsCoefficients coef = models::rig_coefficients(p, plant);
 
   for (Eigen::Index k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * o.control_period_s;
@@ -156,17 +157,17 @@ RigTrace simulate_rig(const models::Rig1DofParameters& p, const models::RigPlant
     tr.command4_us(k) = cmd(0);
     tr.command2_us(k) = cmd(1);
     if (k + 1 == n) break;
-    for (long s = 0; s < substeps; ++s) {
-      const double ts = t + static_cast<double>(s) * h;
-      auto f = [&](double tt, const models::RigState& xx) {
-        double dist = 0.0;
-        for (const auto& d : o.disturbances) {
-          if (tt >= d.start_s && tt < d.start_s + d.duration_s) dist += d.torque_N_m;
-        }
-        return models::RigState(models::rig_dynamics(p, plant, xx, applied, dist));
-      };
-      rk4_step(f, ts, h, x);
-    }
+    // The signals are held (ZOH) over the period, so the commanded thrusts are too.
+    const double c4 = models::rig_commanded_thrust_N(p.motor4, plant, applied(0));
+    const double c2 = models::rig_commanded_thrust_N(p.motor2, plant, applied(1));
+    auto f = [&](double tt, const models::RigState& xx) {
+      double dist = 0.0;
+      for (const auto& d : o.disturbances) {
+        if (tt >= d.start_s && tt < d.start_s + d.duration_s) dist += d.torque_N_m;
+      }
+      return models::rig_dynamics_from_thrust(coef, xx, c4, c2, dist);
+    };
+    for (long s = 0; s < substeps; ++s) rk4_step(f, t + static_cast<double>(s) * h, h, x);
   }
   return tr;
 }

@@ -89,6 +89,39 @@ double rig_commanded_thrust_N(const ThrustLine& m, const RigPlantOptions& o, dou
 RigState rig_dynamics(const Rig1DofParameters& p, const RigPlantOptions& o, const RigState& x,
                       const Eigen::Vector2d& pwm_us, double disturbance_N_m);
 
+/// The constants of rig_dynamics, computed once (reciprocals hoisted out of the inner loop).
+struct RigDynamicsCoefficients {
+  double arm_over_inertia = 0.0;       ///< l/Jx [1/(kg·m)]
+  double friction_over_inertia = 0.0;  ///< c/Jx [1/s] (0 with friction off)
+  double inv_inertia = 0.0;            ///< 1/Jx
+  double inv_motor_tau = 0.0;          ///< 1/τ [1/s] (0 with the lag off)
+  bool motor_lag = false;
+};
+RigDynamicsCoefficients rig_coefficients(const Rig1DofParameters& p, const RigPlantOptions& o);
+
+/// ẋ for given commanded thrusts [N] (what rig_dynamics computes from the signals first); inline
+/// for the simulator's inner loop, where the signals — and so the commanded thrusts — are held
+/// over a whole control period.
+inline RigState rig_dynamics_from_thrust(const RigDynamicsCoefficients& k, const RigState& x,
+                                         double thrust4_cmd_N, double thrust2_cmd_N,
+                                         double disturbance_N_m) {
+  RigState dx;
+  double f4 = thrust4_cmd_N, f2 = thrust2_cmd_N;
+  if (k.motor_lag) {
+    f4 = x(2);
+    f2 = x(3);
+    dx(2) = (thrust4_cmd_N - x(2)) * k.inv_motor_tau;
+    dx(3) = (thrust2_cmd_N - x(3)) * k.inv_motor_tau;
+  } else {
+    dx(2) = 0.0;
+    dx(3) = 0.0;
+  }
+  dx(0) = x(1);
+  dx(1) = k.arm_over_inertia * (f4 - f2) - k.friction_over_inertia * x(1) +
+          k.inv_inertia * disturbance_N_m;
+  return dx;
+}
+
 /// The state at rest at φ = 0 with the motors at `pwm_us` (thrust states at their steady
 /// values).
 RigState rig_rest_state(const Rig1DofParameters& p, const RigPlantOptions& o,

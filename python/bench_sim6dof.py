@@ -17,8 +17,10 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import numpy_sim6dof  # noqa: E402
+HERE = os.path.dirname(os.path.abspath(__file__))
+import numpy_sim6dof  # noqa: E402  (beside this script)
+# python/quadlab/ (the sources, without the extension) must not shadow the built package.
+sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != HERE]
 import quadlab  # noqa: E402
 
 

@@ -55,7 +55,7 @@ def main():
         z = -math.log(0.01) / math.sqrt(math.pi ** 2 + math.log(0.01) ** 2)
         close("zeta", v["zeta"], z, 1e-9)
         close("wn", v["wn"], 4 / (0.3 * z), 1e-8)
-        poles = sorted(complex(*v["pole"][i:i + 2]) for i in range(0, 4, 2))
+        poles = [complex(*v["pole"][i:i + 2]) for i in range(0, 4, 2)]
         close("poles", [p.real for p in poles] + sorted(p.imag for p in poles),
               [-13.333333, -13.333333, -9.095842, 9.095842], 1e-6)
         close("rank_B", v["rank_B"], 1, 0)

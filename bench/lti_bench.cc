@@ -84,6 +84,21 @@ void BM_LsimFoh_16x6_20001(benchmark::State& state) {
   lsim_bench(state, quadlab::lti::InputHold::kFoh);
 }
 BENCHMARK(BM_LsimZoh_16x6_20001)->Unit(benchmark::kMillisecond);
+
+// The same, reusing the output buffers between calls (no allocation, no first-touch page faults).
+void BM_LsimZohReuse_16x6_20001(benchmark::State& state) {
+  const StateSpace sys = make_stable(16, 6, 6, 43);
+  const Eigen::Index N = 20001;
+  const Vector t = Vector::LinSpaced(N, 0.0, 20.0);
+  Matrix u(6, N);
+  for (int i = 0; i < 6; ++i) u.row(i) = (t.array() * (i + 1.0)).sin().transpose();
+  quadlab::lti::TimeResponse out;
+  for (auto _ : state) {
+    quadlab::lti::lsim(sys, u, t, {}, out);
+    benchmark::DoNotOptimize(out.y.data());
+  }
+}
+BENCHMARK(BM_LsimZohReuse_16x6_20001)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LsimFoh_16x6_20001)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -78,6 +78,13 @@ void finish(const StateSpace& sys, const Eigen::Ref<const Matrix>& u, TimeRespon
 
 TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
                   const Eigen::Ref<const Vector>& t, const LsimOptions& options) {
+  TimeResponse r;
+  lsim(sys, u, t, options, r);
+  return r;
+}
+
+void lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
+          const Eigen::Ref<const Vector>& t, const LsimOptions& options, TimeResponse& r) {
   check_grid(t);
   const auto N = t.size();
   const auto nx = sys.nx();
@@ -93,7 +100,6 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
   }
   require_finite(options.x0, "x0");
 
-  TimeResponse r;
   r.t = t;
   r.x.resize(nx, N);
   if (options.x0.size() == nx && nx > 0) {
@@ -103,7 +109,7 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
   }
   if (nx == 0 || N == 1) {
     finish(sys, u, r);
-    return r;
+    return;
   }
 
   if (sys.is_discrete()) {
@@ -121,7 +127,7 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
     const Matrix& A = sys.A();
     recurse(A, r.x);
     finish(sys, u, r);
-    return r;
+    return;
   }
 
   // Continuous. Uniform grid (all steps within kStepRelTol of the mean): one discretization.
@@ -137,7 +143,7 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
     if (foh) r.x.rightCols(N - 1).noalias() += m.Bk1 * u.rightCols(N - 1);
     recurse(m.Phi, r.x);
     finish(sys, u, r);
-    return r;
+    return;
   }
 
   // Nonuniform: one discretization per distinct step (steps within kStepRelTol share one).
@@ -154,7 +160,6 @@ TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
     if (foh) r.x.col(k + 1).noalias() += m.Bk1 * u.col(k + 1);
   }
   finish(sys, u, r);
-  return r;
 }
 
 Vector time_grid(const StateSpace& sys, const TimeGridOptions& options) {

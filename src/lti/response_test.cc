@@ -167,5 +167,24 @@ TEST(Response, UnstableOverflowIsNumericalError) {
                NumericalError);
 }
 
+
+TEST(Response, LsimIntoReusedOutputEqualsFreshResult) {
+  Matrix A(2, 2);
+  A << -1, 2, -2, -1;
+  const auto s = StateSpace::full_state(A, Matrix::Identity(2, 2));
+  const Vector t = Vector::LinSpaced(200, 0.0, 4.0);
+  Matrix u(2, 200);
+  u.row(0) = t.array().sin().transpose();
+  u.row(1) = t.array().cos().transpose();
+  const auto fresh = lsim(s, u, t);
+  TimeResponse out;
+  lsim(s, 2 * u, t, {}, out);  // first call sizes the buffers
+  const double* data = out.x.data();
+  lsim(s, u, t, {}, out);      // second call reuses them
+  EXPECT_EQ(out.x.data(), data);
+  EXPECT_EQ(out.y, fresh.y);
+  EXPECT_EQ(out.x, fresh.x);
+}
+
 }  // namespace
 }  // namespace quadlab::lti

@@ -39,6 +39,11 @@ struct LsimOptions {
 TimeResponse lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
                   const Eigen::Ref<const Vector>& t, const LsimOptions& options = {});
 
+/// As above, writing into `out` and reusing its storage when the sizes are unchanged: repeated
+/// simulations of the same size (parameter sweeps, benchmarks) allocate nothing.
+void lsim(const StateSpace& sys, const Eigen::Ref<const Matrix>& u,
+          const Eigen::Ref<const Vector>& t, const LsimOptions& options, TimeResponse& out);
+
 /// Time grid of a response. Zeros mean "choose automatically".
 struct TimeGridOptions {
   /// Final time [s]. Automatic: long enough for the slowest stable mode to decay

@@ -769,39 +769,41 @@ StreamSummary for_each_row(const std::string& path, const TableReadOptions& opti
 
 namespace {
 
-// Rows are gathered in fixed-size row-major blocks (no reallocation copies of a growing
-// buffer, which dominated the time on 100 MB files) and copied once into the column-major matrix.
+// Rows are gathered in fixed-size column-major blocks (no reallocation copies of a growing
+// buffer, which dominated the time on 100 MB files) and copied once, column segment by column
+// segment, into the column-major matrix.
 Table collect(TableStream& s) {
   constexpr std::size_t kBlockRows = 8192;
   Table t;
   t.source = s.source();
   t.names = s.names();
   const std::size_t n = s.columns();
-  std::vector<std::vector<double>> blocks;
-  std::vector<std::vector<std::size_t>> lines;
+  std::vector<std::unique_ptr<double[]>> blocks;
+  std::vector<std::size_t> lines;
   std::size_t rows = 0;
+  double* block = nullptr;
   while (s.next()) {
-    if (rows % kBlockRows == 0) {
-      blocks.emplace_back().reserve(kBlockRows * n);
-      lines.emplace_back().reserve(kBlockRows);
+    const std::size_t i = rows % kBlockRows;
+    if (i == 0) {
+      blocks.push_back(std::make_unique_for_overwrite<double[]>(kBlockRows * n));
+      block = blocks.back().get();
     }
-    const auto r = s.row();
-    blocks.back().insert(blocks.back().end(), r.begin(), r.end());
-    lines.back().push_back(s.line());
+    const double* r = s.row().data();
+    for (std::size_t c = 0; c < n; ++c) block[c * kBlockRows + i] = r[c];
+    lines.push_back(s.line());
     ++rows;
   }
   t.data.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(n));
-  t.line_of_row.reserve(rows);
-  Eigen::Index r0 = 0;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const auto m = static_cast<Eigen::Index>(lines[b].size());
-    t.data.middleRows(r0, m) =
-        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-            blocks[b].data(), m, static_cast<Eigen::Index>(n));
-    t.line_of_row.insert(t.line_of_row.end(), lines[b].begin(), lines[b].end());
-    r0 += m;
-    std::vector<double>().swap(blocks[b]);
+    const std::size_t r0 = b * kBlockRows;
+    const std::size_t m = std::min(kBlockRows, rows - r0);
+    for (std::size_t c = 0; c < n; ++c) {
+      std::memcpy(t.data.col(static_cast<Eigen::Index>(c)).data() + r0,
+                  blocks[b].get() + c * kBlockRows, m * sizeof(double));
+    }
+    blocks[b].reset();
   }
+  t.line_of_row = std::move(lines);
   t.warnings = s.warnings();
   t.skipped_lines = s.skipped_lines();
   return t;

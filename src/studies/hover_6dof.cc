@@ -94,6 +94,17 @@ struct LoopModel {
   }
 };
 
+// Every k-th sample (and the last) so that at most ~`max_points` remain: the report's series.
+std::vector<double> thinned(const Eigen::Ref<const Vector>& v, std::size_t max_points = 5000) {
+  const Eigen::Index n = v.size();
+  const Eigen::Index k = std::max<Eigen::Index>(1, (n + static_cast<Eigen::Index>(max_points) - 1) /
+                                                       static_cast<Eigen::Index>(max_points));
+  std::vector<double> o;
+  for (Eigen::Index i = 0; i < n; i += k) o.push_back(v[i]);
+  if (n > 0 && (n - 1) % k != 0) o.push_back(v[n - 1]);
+  return o;
+}
+
 Json opt(const std::optional<double>& v) { return v ? io::number_or_null(*v) : Json(nullptr); }
 
 struct ThesisValue {
@@ -317,6 +328,8 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   const Hover6dofStudy s = load_hover_6dof(root);
   const QuadrotorParams& P = s.vehicle;
   StudyOutput out;
+  HoverReportData D;
+  D.sine_omega_rad_s = s.sine_omega_rad_s;
   Json& R = out.results;
   R["study"] = "hover-6dof";
   R["units"] = "SI: m, s, rad, N, N·m; z down (NED)";
@@ -340,11 +353,16 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   };
   R["loops"] = {{"attitude", loop_json(loops.attitude)}, {"altitude", loop_json(loops.altitude)}, {"xy", loop_json(loops.xy)}};
   const LoopDesign* loop_of[3] = {&loops.attitude, &loops.altitude, &loops.xy};
+  D.attitude_poles = loops.attitude.poles;
+  D.altitude_poles = loops.altitude.poles;
+  D.xy_poles = loops.xy.poles;
 
   // Cascade: the thesis's loops in cascade, and the redesign.
   const Matrix A_thesis_cascade = cascade_closed_loop_matrix(P, loops.gains());
   const ComplexVector thesis_poles = lti::sorted_eigenvalues(A_thesis_cascade);
   const CascadeDesign cd = design_cascade(P, loops, s.xy, s.cascade_bandwidth_ratio);
+  D.cascade_thesis_poles = thesis_poles;
+  D.cascade_designed_poles = cd.poles;
   HoverGains cascade_gains = loops.gains();
   cascade_gains.K_xy = cd.K_xy;
 
@@ -457,6 +475,22 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
     js["nonlinear"]["amplitude"] = amp;
     js["nonlinear"]["loop"] = (c == Channel::kX || c == Channel::kY) ? "designed cascade" : "thesis loops";
     step[name] = js;
+    {
+      const double dt = 1e-3;
+      const long n = std::lround(s.step_duration_s / dt) + 1;
+      const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
+      const lti::TimeResponse resp = lti::step(cl, m.input, t);
+      HoverReportData::Response r;
+      r.channel = name;
+      r.t_s = thinned(t);
+      r.linear = thinned(resp.y.row(m.output).transpose());
+      if (nrun.finite) {
+        r.nl_t_s = thinned(nrun.t);
+        r.nonlinear = thinned(ny);
+      }
+      r.linear_info = lin_step;
+      D.steps.push_back(std::move(r));
+    }
 
     // Requirements (Table 3.1).
     const auto req_row = [&](const std::string& plant, const lti::StepInfo& si) {
@@ -495,6 +529,17 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
               {"thesis", thesis_json(kTable43[ci])},
               {"reproduced", reproduced(lag_at, kTable43[ci])}};
       const auto [rrun, ry] = nl_run(c, Shape::kRamp, amp, s.ramp_duration_s, PlantKind::kNonlinear);
+      {
+        HoverReportData::Response r;
+        r.channel = name;
+        r.t_s = thinned(t);
+        r.linear = thinned(resp.y.row(m.output).transpose());
+        if (rrun.finite) {
+          r.nl_t_s = thinned(rrun.t);
+          r.nonlinear = thinned(ry);
+        }
+        D.ramps.push_back(std::move(r));
+      }
       if (rrun.finite) {
         const Eigen::Index j = std::min<Eigen::Index>(rrun.t.size() - 1,
                                                      std::lround(s.ramp_lag_time_s / (rrun.t[1] - rrun.t[0])));
@@ -526,6 +571,17 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
                 {{"amplitude_ratio", reproduced(f.amplitude_ratio, kTable44[ci][0])},
                  {"phase_lag", reproduced(f.phase_lag, kTable44[ci][1])}}}};
       const auto [srun, sy] = nl_run(c, Shape::kSine, amp, T, PlantKind::kNonlinear);
+      {
+        HoverReportData::Response r;
+        r.channel = name;
+        r.t_s = thinned(t);
+        r.linear = thinned(y);
+        if (srun.finite) {
+          r.nl_t_s = thinned(srun.t);
+          r.nonlinear = thinned(sy);
+        }
+        D.sines.push_back(std::move(r));
+      }
       if (srun.finite) {
         const SineFit g = fit_sine(srun.t, sy, w, T - 5 * period, 1.0);
         jsn["nonlinear"] = {{"amplitude_ratio", g.amplitude_ratio}, {"phase_lag", g.phase_lag}, {"amplitude", amp}};
@@ -571,18 +627,29 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
     const HoverRun run = simulate_hover_loop(cfg, refs, steps, s.trace_every);
     Eigen::Vector3d sq = Eigen::Vector3d::Zero(), mx = Eigen::Vector3d::Zero();
     std::string csv = "t_s,x_m,y_m,z_m,x_ref_m,y_ref_m,z_ref_m\n";
+    HoverReportData::Path path;
+    path.name = sim::to_string(tr);
     for (Eigen::Index k = 0; k < run.t.size(); ++k) {
       const sim::PositionReference p = sim::trajectory_reference(tr, run.t[k], s.trajectory_options);
       const Eigen::Vector3d pos = run.states.col(k).segment<3>(kX);
       const Eigen::Vector3d e = pos - p.position_m;
       sq += e.cwiseAbs2();
       mx = mx.cwiseMax(e.cwiseAbs());
+      if (pos.allFinite()) {
+        path.x.push_back(pos.x());
+        path.y.push_back(pos.y());
+        path.z.push_back(pos.z());
+        path.x_ref.push_back(p.position_m.x());
+        path.y_ref.push_back(p.position_m.y());
+        path.z_ref.push_back(p.position_m.z());
+      }
       csv += fmt::format("{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", run.t[k], pos.x(), pos.y(), pos.z(),
                          p.position_m.x(), p.position_m.y(), p.position_m.z());
     }
     const Eigen::Vector3d rms = (sq / static_cast<double>(run.t.size())).cwiseSqrt();
     const std::string name = sim::to_string(tr);
     out.files.emplace_back("trajectories/" + name + ".csv", csv);
+    if (!path.x.empty()) D.trajectories.push_back(std::move(path));
     traj[name] = {{"rms_error", {{"x", rms.x()}, {"y", rms.y()}, {"z", rms.z()}}},
                   {"max_error", {{"x", mx.x()}, {"y", mx.y()}, {"z", mx.z()}}},
                   {"duration_s", duration},
@@ -607,11 +674,13 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
                           {"unit", unit},
                           {"max_error_normalized", io::number_or_null(err)},
                           {"nonlinear_finite", nrun.finite}});
+      D.validity.push_back({to_string(c), a, err});
     }
   };
   sweep(Channel::kPhi, s.validity_angles_rad, "rad");
   sweep(Channel::kX, s.validity_positions_m, "m");
   R["validity"] = validity;
+  add_hover_6dof_report(root, D, out);
   return out;
 }
 

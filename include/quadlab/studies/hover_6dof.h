@@ -13,6 +13,7 @@
 
 #include "quadlab/core/types.h"
 #include "quadlab/io/config.h"
+#include "quadlab/lti/step_info.h"
 #include "quadlab/models/linearize.h"
 #include "quadlab/models/mixer.h"
 #include "quadlab/models/motor.h"
@@ -156,6 +157,39 @@ CascadeDesign design_cascade(const models::QuadrotorParams& P, const ThesisLoops
 
 /// −3 dB bandwidth [rad/s] of input → output of a stable system with DC gain ≈ 1.
 double bandwidth_rad_s(const lti::StateSpace& sys, Eigen::Index input, Eigen::Index output);
+
+/// The series the report plots, collected while the study runs (all in SI; responses normalized
+/// by the reference amplitude, so 1 = the reference).
+struct HoverReportData {
+  struct Response {
+    std::string channel;                ///< "phi", …, "z"
+    std::vector<double> t_s, linear;    ///< linear single loop on its grid
+    std::vector<double> nl_t_s, nonlinear;  ///< nonlinear plant (empty if it diverged)
+    lti::StepInfo linear_info;          ///< step metrics of the linear response (steps only)
+  };
+  std::vector<Response> steps, ramps, sines;
+  double sine_omega_rad_s = 1.0;
+  ComplexVector attitude_poles, altitude_poles, xy_poles;  ///< thesis loops, closed loop
+  ComplexVector cascade_thesis_poles, cascade_designed_poles;
+  struct Path {
+    std::string name;
+    std::vector<double> x, y, z, x_ref, y_ref, z_ref;  ///< NED [m]
+  };
+  std::vector<Path> trajectories;
+  struct ValidityPoint {
+    std::string channel;
+    double amplitude;   ///< [rad] or [m]
+    double max_error;   ///< normalized; may be +inf (diverged)
+  };
+  std::vector<ValidityPoint> validity;
+};
+
+/// Renders the study's figures (SVG + PNG + CSV under figures/) and report.html from
+/// `d` and the results in `out.results`, and appends them to `out.files` (rendered in a private
+/// temporary directory, so nothing is written under the output directory until the study has
+/// succeeded). `root` gives the study file (echoed in the report). Throws NumericalError if
+/// gnuplot fails (see report::render_figure).
+void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d, StudyOutput& out);
 
 /// Runs the whole study (the registry's runner for "hover-6dof").
 StudyOutput run_hover_6dof(const io::ConfigNode& root);

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "cli/cli_runner.h"
+#include "report/figure_check.h"
+#include "report/xml_check.h"
 
 namespace quadlab::testing {
 namespace {
@@ -52,6 +54,22 @@ TEST(CliHover, RunsShortStudyAndWritesResults) {
   EXPECT_TRUE(j["loops"]["attitude"].contains("K"));
   EXPECT_TRUE(j["step"]["x"].contains("RiseTime0to100"));
   EXPECT_TRUE(std::ifstream(out + "/trajectories/helix.csv").good());
+  // Figures (SVG + PNG + CSV) and the self-contained report.
+  for (const char* stem : {"step_responses", "pole_maps", "trajectory_circle", "trajectory_helix",
+                           "trajectory_complex_helix", "ramp_responses", "sine_responses", "cascade_poles",
+                           "validity"})
+    EXPECT_EQ(figure_files_problem(std::filesystem::path(out) / "figures" / stem), "") << stem;
+  std::ifstream h(out + "/report.html");
+  ASSERT_TRUE(h.good());
+  std::stringstream hs;
+  hs << h.rdbuf();
+  const std::string html = hs.str();
+  EXPECT_EQ(xml_wellformed_error(html.substr(html.find("<svg"), html.find("</svg>") + 6 - html.find("<svg"))), "");
+  EXPECT_NE(html.find("figures/step_responses.png"), std::string::npos);
+  EXPECT_NE(html.find("attitude loop: (A, B) is not controllable"), std::string::npos) << "attitude-loop warning missing";
+  EXPECT_NE(html.find("Requirements (Table 3.1)"), std::string::npos);
+  EXPECT_NE(html.find("channels: [phi, x, z]"), std::string::npos) << "study file not echoed";
+  EXPECT_EQ(html.find("<script"), std::string::npos);
 }
 
 void expect_exit2(const std::vector<std::pair<std::string, std::string>>& edits, const std::string& needle) {

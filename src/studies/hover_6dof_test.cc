@@ -162,7 +162,22 @@ TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
   ASSERT_EQ(v.size(), 4u);
   EXPECT_LT(v[0]["max_error_normalized"].get<double>(), 0.01);
   EXPECT_GT(v[1]["max_error_normalized"].get<double>(), v[0]["max_error_normalized"].get<double>() * 10);
-  EXPECT_EQ(o.files.size(), 3u);
+  // 3 trajectory traces, 9 figures × (SVG, PNG, CSV), report.html.
+  EXPECT_EQ(o.files.size(), 3u + 27u + 1u);
+  std::size_t n_traces = 0, n_figures = 0, n_reports = 0;
+  for (const auto& [name, content] : o.files) {
+    EXPECT_FALSE(content.empty()) << name;
+    if (name.rfind("trajectories/", 0) == 0) ++n_traces;
+    if (name.rfind("figures/", 0) == 0) ++n_figures;
+    if (name == "report.html") {
+      ++n_reports;
+      EXPECT_NE(content.find("<svg"), std::string::npos);
+      EXPECT_NE(content.find("figures/pole_maps.png"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(n_traces, 3u);
+  EXPECT_EQ(n_figures, 27u);
+  EXPECT_EQ(n_reports, 1u);
 }
 
 TEST(Hover6dof, BadInputsAreInputErrors) {

@@ -62,6 +62,14 @@ std::string num(const Json& j, int decimals = 4) {
   return j.dump();
 }
 
+// The channels present in `j` (an object keyed by channel name), in the study's order φ θ ψ x y z.
+std::vector<std::pair<std::string, const Json*>> by_channel(const Json& j) {
+  std::vector<std::pair<std::string, const Json*>> o;
+  for (Channel c : kAllChannels)
+    if (j.contains(to_string(c))) o.emplace_back(to_string(c), &j[to_string(c)]);
+  return o;
+}
+
 report::Verdict verdict(const Json& rep) {
   return rep.is_boolean() && rep.get<bool>() ? report::Verdict::kReproduced : report::Verdict::kNotReproduced;
 }
@@ -212,11 +220,13 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
     const char* keys[5] = {"DelayTime", "RiseTime0to100", "PeakTime", "Overshoot", "SettlingTime"};
     const char* names[5] = {"delay time [s]", "rise time 0–100 % [s]", "peak time [s]", "overshoot [%]",
                             "settling time 2 % [s]"};
-    for (const auto& [ch, js] : R["step"].items())
+    for (const auto& [ch, jp] : by_channel(R["step"])) {
+      const Json& js = *jp;
       for (int k = 0; k < 5; ++k)
         t.rows.push_back({symbol(ch) + ": " + names[k], num(js[keys[k]]), num(js["thesis"][keys[k]], 2),
                           verdict(js["reproduced"][keys[k]]),
                           "reproduced if within one unit of the thesis's last printed digit"});
+    }
     r.results(t);
   }
   for (std::size_t i = 0; i < figs.size(); ++i)
@@ -243,11 +253,14 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
   r.heading("Ramp and sine responses (Tables 4.3, 4.4)");
   {
     report::ResultTable t{"Ramp lag and sine gain/phase of the linear loops", {}};
-    for (const auto& [ch, js] : R["ramp"].items())
+    for (const auto& [ch, jp] : by_channel(R["ramp"])) {
+      const Json& js = *jp;
       t.rows.push_back({symbol(ch) + ": ramp lag at " + num(js["at_time"], 1) + " s", num(js["lag"]),
                         num(js["thesis"], 2), verdict(js["reproduced"]),
                         js["constant"].get<bool>() ? "lag constant" : "lag still changing: " + num(js["lag_rate"], 6) + " per s"});
-    for (const auto& [ch, js] : R["sine"].items()) {
+    }
+    for (const auto& [ch, jp] : by_channel(R["sine"])) {
+      const Json& js = *jp;
       t.rows.push_back({symbol(ch) + ": sine amplitude ratio", num(js["amplitude_ratio"]),
                         num(js["thesis"]["amplitude_ratio"], 2), verdict(js["reproduced"]["amplitude_ratio"]),
                         "ω = " + num(js["omega"], 2) + " rad/s"});
@@ -297,8 +310,7 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
   info.command = "quadlab run " + root.source();
   info.study_name = root.source();
   info.study_text = slurp(root.source());
-  r.run_info(info);
-  r.paragraph("Seed: none (the study is deterministic).");
+  r.run_info(info);  // no seed: the study is deterministic
 
   const std::string html = r.html(tmp.path);
   for (const auto& stem : stems)

@@ -35,7 +35,7 @@ echo "  wrote $out/rig-1dof/results.json"
 
 echo "quadlab: hover-6dof study (thesis 001)"
 "$bin" run "$here/examples/hover-6dof/study.yaml" --out "$out/hover-6dof" > /dev/null
-echo "  wrote $out/hover-6dof/results.json"
+echo "  wrote $out/hover-6dof/results.json, report.html, figures/"
 
 # Last: the index page linking every OUT/*/report.html written above (report_commands.cc).
 echo "quadlab: report index"

@@ -45,7 +45,28 @@ StepMaps discretize_step(const Matrix& A, const Matrix& B, double h, InputHold h
 // multiply-adds per sample). Eigen's matrix-vector kernel writing into the preallocated state
 // history: no allocation per step. (A hand-written column loop measured 2.9× slower than this, and
 // 1.6× slower even with an AVX2/FMA clone, on the project machine.)
+// Fixed-size kernel: Phi zero-padded to P×P so that the compiler unrolls the product; the padded
+// states stay exactly zero, so the result is the same as the dynamic-size recursion.
+template <int P>
+void recurse_fixed(const Matrix& Phi, Matrix& X) {
+  const auto nx = Phi.rows();
+  Eigen::Matrix<double, P, P> F = Eigen::Matrix<double, P, P>::Zero();
+  F.topLeftCorner(nx, nx) = Phi;
+  Eigen::Matrix<double, P, 1> x = Eigen::Matrix<double, P, 1>::Zero();
+  x.head(nx) = X.col(0);
+  for (Eigen::Index k = 0; k + 1 < X.cols(); ++k) {
+    Eigen::Matrix<double, P, 1> next = F * x;
+    next.head(nx) += X.col(k + 1);
+    X.col(k + 1) = next.head(nx);
+    x = next;
+  }
+}
+
 void recurse(const Matrix& Phi, Matrix& X) {
+  const auto nx = Phi.rows();
+  if (nx <= 4) return recurse_fixed<4>(Phi, X);
+  if (nx <= 8) return recurse_fixed<8>(Phi, X);
+  if (nx <= 16) return recurse_fixed<16>(Phi, X);
   for (Eigen::Index k = 0; k + 1 < X.cols(); ++k) X.col(k + 1).noalias() += Phi * X.col(k);
 }
 

@@ -142,6 +142,26 @@ Vector time_column(const io::Table& table) {
   return table.data.col(idx);
 }
 
+// A logged experiment for lsim/compare: the table of --data, its --time column (checked to be
+// increasing) and the --input columns as an nu × N matrix, one column per system input.
+struct LoggedInputs {
+  io::Table table;
+  Vector t;
+  Matrix u;
+};
+
+LoggedInputs read_logged_inputs(const lti::StateSpace& sys) {
+  LoggedInputs log{io::read_table(opt().data), {}, {}};
+  log.t = time_column(log.table);
+  const auto cols = split_list(opt().input_cols);
+  if (static_cast<Eigen::Index>(cols.size()) != sys.nu()) {
+    throw InputError(fmt::format("--input names {} column(s) but the system has {} input(s)",
+                                 cols.size(), sys.nu()));
+  }
+  log.u = input_matrix(log.table, cols);
+  return log;
+}
+
 void add_in(CLI::App* cmd, bool required = true) {
   auto* o = cmd->add_option("--in", opt().in, "System JSON file {A, B, C, D, Ts} ('-' for stdin)");
   if (required) o->required();
@@ -253,13 +273,7 @@ void register_lti(CLI::App& app, GlobalOptions&) {
   lsim->add_flag("--states", o.states, "Also return the states x");
   set_action(lsim, [] {
     const auto sys = read_system(opt().in);
-    const auto table = io::read_table(opt().data);
-    const Vector t = time_column(table);
-    const auto cols = split_list(opt().input_cols);
-    if (static_cast<Eigen::Index>(cols.size()) != sys.nu()) {
-      throw InputError(fmt::format("--input names {} column(s) but the system has {} input(s)",
-                                   cols.size(), sys.nu()));
-    }
+    const LoggedInputs log = read_logged_inputs(sys);
     lti::LsimOptions lo;
     if (opt().hold == "foh") {
       lo.hold = lti::InputHold::kFoh;
@@ -270,9 +284,9 @@ void register_lti(CLI::App& app, GlobalOptions&) {
       lo.x0 = io::vector_from_json(io::parse_json_or_file(opt().x0, "--x0"), "--x0");
     }
     try {
-      return response_json(lti::lsim(sys, input_matrix(table, cols), t, lo), opt().states);
+      return response_json(lti::lsim(sys, log.u, log.t, lo), opt().states);
     } catch (const InputError& e) {
-      throw with_context(e, table.source);
+      throw with_context(e, log.table.source);
     }
   });
 
@@ -346,20 +360,14 @@ void register_lti(CLI::App& app, GlobalOptions&) {
                       "System output compared with it (1-based, default 1)");
   set_action(compare, [] {
     const auto sys = read_system(opt().in);
-    const auto table = io::read_table(opt().data);
-    const Vector t = time_column(table);
-    const auto cols = split_list(opt().input_cols);
-    if (static_cast<Eigen::Index>(cols.size()) != sys.nu()) {
-      throw InputError(fmt::format("--input names {} column(s) but the system has {} input(s)",
-                                   cols.size(), sys.nu()));
-    }
+    const LoggedInputs log = read_logged_inputs(sys);
     if (opt().model_output < 1 || opt().model_output > sys.ny()) {
       throw InputError(fmt::format("--model-output {} does not exist (the system has {} outputs)",
                                    opt().model_output, sys.ny()));
     }
-    const Vector measured = table.column(opt().output);
+    const Vector measured = log.table.column(opt().output);
     try {
-      const auto r = lti::lsim(sys, input_matrix(table, cols), t);
+      const auto r = lti::lsim(sys, log.u, log.t);
       const auto f = lti::fit_metrics(measured, r.y.row(opt().model_output - 1).transpose());
       Json j{{"fit_percent", f.fit_percent ? io::number_or_null(*f.fit_percent) : Json(nullptr)},
              {"mae", f.mae},
@@ -368,7 +376,7 @@ void register_lti(CLI::App& app, GlobalOptions&) {
       if (!f.note.empty()) j["notes"] = Json::array({f.note});
       return j;
     } catch (const InputError& e) {
-      throw with_context(e, table.source);
+      throw with_context(e, log.table.source);
     }
   });
 }

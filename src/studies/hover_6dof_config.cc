@@ -59,7 +59,8 @@ Hover6dofStudy thesis_study() {
 
 Hover6dofStudy load_hover_6dof(const io::ConfigNode& root) {
   root.check_keys({"study", "description", "vehicle", "rotors", "loops", "simulation", "scenarios",
-                   "requirements", "cascade", "trajectories", "validity"});
+                   "requirements", "cascade", "trajectories", "validity",
+                   "uncertainty"});  // read by `quadlab montecarlo` (montecarlo/uncertainty.h)
   Hover6dofStudy s;
 
   // Vehicle (Table 4.1, SI).

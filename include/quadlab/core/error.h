@@ -15,11 +15,16 @@
 
 namespace quadlab {
 
+/// The user's data is wrong (malformed file, wrong shape, NaN, unknown option, a sample time that
+/// makes no sense). what() names the field, and the file once with_context has added it; the CLI
+/// exits with code 2.
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
+/// Well-formed input on which the computation cannot be done or would not be trustworthy
+/// (uncontrollable plant, Riccati residual too large, ...); the CLI exits with code 1.
 class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

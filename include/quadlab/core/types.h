@@ -9,9 +9,13 @@
 
 namespace quadlab {
 
+/// Dense real matrix of dynamic size (column-major), the type of A, B, C, D, K, Q, R, ... .
 using Matrix = Eigen::MatrixXd;
+/// Dense real column vector of dynamic size (states, inputs, samples of one signal).
 using Vector = Eigen::VectorXd;
+/// Complex scalar (poles, eigenvalues).
 using Complex = std::complex<double>;
+/// Dense complex column vector of dynamic size (lists of poles or eigenvalues).
 using ComplexVector = Eigen::VectorXcd;
 
 /// Throws InputError naming `what` if any entry of `m` is NaN or infinite.

@@ -15,6 +15,9 @@
 
 namespace quadlab::ident {
 
+/// Result of a straight-line fit y = slope·x + intercept (fit_line_ols, fit_line_wls). Standard
+/// errors and covariance are in the units of the coefficients; see the file comment for how they
+/// are defined for OLS and WLS.
 struct LineFit {
   double slope = 0.0;         ///< [y units per x unit]
   double intercept = 0.0;     ///< [y units]
@@ -28,7 +31,7 @@ struct LineFit {
   double chi2 = 0.0;
   Vector residuals;  ///< yᵢ − (slope·xᵢ + intercept), in y units, same order as the input
   std::size_t n = 0;  ///< number of points
-  bool weighted = false;
+  bool weighted = false;  ///< true when produced by fit_line_wls (σᵢ given), false for OLS
 };
 
 /// Ordinary least squares line through (x, y). x and y have the same length n ≥ 2 and finite

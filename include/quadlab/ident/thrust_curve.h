@@ -14,6 +14,7 @@
 
 namespace quadlab::ident {
 
+/// Unit in which thrust (and σ) values were recorded; converted to N by fit_thrust_curve.
 enum class ThrustUnit {
   kNewton,      ///< N
   kMilliNewton, ///< mN (the thesis's tables)
@@ -25,6 +26,7 @@ enum class ThrustUnit {
 double newtons_per(ThrustUnit u);
 /// Parses "N", "mN", "g", "gf"; throws InputError listing the accepted names.
 ThrustUnit parse_thrust_unit(const std::string& name);
+/// The name parse_thrust_unit accepts for `u`: "N", "mN", "g" or "gf" (static storage).
 const char* to_string(ThrustUnit u);
 
 /// How repeated signals are treated when no σ column is given.
@@ -33,19 +35,22 @@ enum class Grouping {
   kNone,  ///< never group: OLS on every row
 };
 
+/// Options of fit_thrust_curve.
 struct ThrustCurveOptions {
   ThrustUnit unit = ThrustUnit::kNewton;  ///< unit of the thrust (and σ) values given
-  Grouping grouping = Grouping::kAuto;
+  Grouping grouping = Grouping::kAuto;    ///< whether rows with a repeated signal are grouped (no σ)
 };
 
 /// One group of rows with the same signal.
 struct ThrustGroup {
-  double signal_us = 0.0;
-  double mean_N = 0.0;
-  double sigma_N = 0.0;  ///< sample standard deviation / √count
-  std::size_t count = 0;
+  double signal_us = 0.0;  ///< the PWM pulse width shared by the group's rows [µs]
+  double mean_N = 0.0;     ///< mean thrust of the group's rows, converted to N
+  double sigma_N = 0.0;  ///< σ of the mean: sample (n − 1) standard deviation / √count [N]
+  std::size_t count = 0;   ///< number of input rows in the group (≥ 2)
 };
 
+/// Result of fit_thrust_curve: the line thrust [N] = slope [N/µs] · signal [µs] + intercept [N]
+/// and how it was obtained.
 struct ThrustCurve {
   /// The line in SI: slope [N/µs], intercept [N]; residuals [N] per fitted point (group or row).
   LineFit fit;

@@ -73,7 +73,9 @@ class ConfigNode {
   /// Parses YAML text; `source_name` is used in messages in place of a file name.
   static ConfigNode load_string(const std::string& text, const std::string& source_name);
 
+  /// Copies refer to the same parsed document and the same node (path and key included).
   ConfigNode(const ConfigNode&);
+  /// Makes this node refer to the same node as the right-hand side (document, path and key).
   ConfigNode& operator=(const ConfigNode&);
   ~ConfigNode();
 
@@ -85,8 +87,9 @@ class ConfigNode {
   /// Dotted path of this node from the root: "design.settling_time_s", "motors[1].data"; "" for
   /// the root.
   const std::string& path() const { return path_; }
-  /// 1-based line and column of this node in the source.
+  /// 1-based line of this node in the source.
   int line() const;
+  /// 1-based column of this node in the source.
   int column() const;
   /// "FILE:LINE:COL".
   std::string where() const;
@@ -95,9 +98,13 @@ class ConfigNode {
   [[noreturn]] void fail(const std::string& message) const;
 
   // ---- structure ----
+  /// Whether this node is a YAML mapping (`{a: 1}` or a block of `key: value` lines).
   bool is_map() const;
+  /// Whether this node is a YAML sequence (`[1, 2]` or a block of `- item` lines).
   bool is_sequence() const;
+  /// Whether this node is a scalar (number, string, boolean, as written).
   bool is_scalar() const;
+  /// Whether this node is YAML null (`~`, `null`, or a key with no value).
   bool is_null() const;
   /// Keys of a mapping, in file order (empty if not a mapping).
   std::vector<std::string> keys() const;
@@ -140,27 +147,42 @@ class ConfigNode {
   double as_quantity(std::string_view target_unit) const;
 
   // ---- typed children of a mapping (required, or with a default when absent) ----
+  /// The required child `key` as_number(); "PATH.key is required" if absent.
   double number(const std::string& key) const;
+  /// The child `key` as_number(), or `default_value` if it is absent or null.
   double number(const std::string& key, double default_value) const;
   /// A number > 0; the message reads "must be a positive number of <unit words>" when the key has
   /// a unit suffix.
   double positive_number(const std::string& key) const;
+  /// As positive_number(key), or `default_value` (not checked) if `key` is absent or null.
   double positive_number(const std::string& key, double default_value) const;
+  /// The required child `key` as_integer(min, max): a whole number in [min, max].
   long long integer(const std::string& key, long long min, long long max) const;
+  /// As integer(key, min, max), or `default_value` (not checked) if `key` is absent or null.
   long long integer(const std::string& key, long long min, long long max,
                     long long default_value) const;
+  /// The required child `key` as_string().
   std::string string(const std::string& key) const;
+  /// The child `key` as_string(), or `default_value` if it is absent or null.
   std::string string(const std::string& key, const std::string& default_value) const;
+  /// The required child `key` as_bool().
   bool boolean(const std::string& key) const;
+  /// The child `key` as_bool(), or `default_value` if it is absent or null.
   bool boolean(const std::string& key, bool default_value) const;
+  /// The required child `key` as_vector(expected_size).
   Vector vector(const std::string& key, std::size_t expected_size = 0) const;
+  /// The required child `key` as_matrix(rows, cols).
   Matrix matrix(const std::string& key, Eigen::Index rows = 0, Eigen::Index cols = 0) const;
   /// Child `key` as a quantity in `target_unit` (see as_quantity).
   double quantity(const std::string& key, std::string_view target_unit) const;
+  /// As quantity(key, target_unit), or `default_value` (already in `target_unit`) if `key` is
+  /// absent or null.
   double quantity(const std::string& key, std::string_view target_unit,
                   double default_value) const;
   /// Like quantity but must be > 0: "PATH.key must be a positive number of seconds, got -0.3".
   double positive_quantity(const std::string& key, std::string_view target_unit) const;
+  /// As positive_quantity(key, target_unit), or `default_value` (in `target_unit`, not checked)
+  /// if `key` is absent or null.
   double positive_quantity(const std::string& key, std::string_view target_unit,
                            double default_value) const;
   /// Like quantity but must be ≥ 0.
@@ -175,6 +197,7 @@ class ConfigNode {
     const ConfigNode n = at(key);
     return options[n.choice_index(names_of(options))].second;
   }
+  /// As choice(key, options), or `default_value` if `key` is absent or null.
   template <class E>
   E choice(const std::string& key, const std::vector<std::pair<std::string, E>>& options,
            E default_value) const {

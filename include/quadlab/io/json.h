@@ -14,6 +14,7 @@
 
 namespace quadlab::io {
 
+/// The JSON value type of every reader and writer here (nlohmann::json).
 using Json = nlohmann::json;
 
 /// Reads and parses a JSON file; `path` "-" reads standard input.
@@ -48,9 +49,15 @@ const Json& require_member(const Json& j, const std::string& key, const std::str
 /// (continuous). Throws InputError naming the field.
 lti::StateSpace state_space_from_json(const Json& j);
 
+/// `m` as an array of rows ([[m00, m01], [m10, m11]]); a 0×n matrix gives []. Non-finite
+/// entries become null (number_or_null). The inverse of matrix_from_json.
 Json matrix_to_json(const Eigen::Ref<const Matrix>& m);
+/// `v` as a flat array of numbers, non-finite entries as null.
 Json vector_to_json(const Eigen::Ref<const Vector>& v);
+/// `v` as an array of [re, im] pairs (also for real values), non-finite parts as null.
 Json complex_to_json(const ComplexVector& v);
+/// `sys` as {"A", "B", "C", "D", "Ts"} (matrices by matrix_to_json, Ts in seconds, 0 for a
+/// continuous system); state_space_from_json reads it back.
 Json system_to_json(const lti::StateSpace& sys);
 
 /// A finite double, or JSON null for NaN/Inf (JSON has no NaN).

@@ -39,8 +39,11 @@
 
 namespace quadlab::io {
 
+/// How read_table, parse_table_text and TableStream read a file (see the file comment for the
+/// layout detection).
 struct TableReadOptions {
-  /// 0: detect from the data. Otherwise one of ',', '\t', ';', ' ' (any run of blanks).
+  /// 0: detect from the data. Otherwise the delimiter character: comma, tab (\\t), semicolon, or
+  /// space (which stands for any run of blanks).
   char delimiter = 0;
   /// Lines that do not parse as numbers (after the header) are skipped and counted with a warning
   /// (serial captures: garbage after a board reset, a line cut mid-way). When false they are an
@@ -51,6 +54,7 @@ struct TableReadOptions {
   std::size_t max_line_bytes = std::size_t{1} << 20;
 };
 
+/// A whole numeric table in memory: the data with the file line of every row, for messages.
 struct Table {
   std::string source;              ///< file name, used in every message
   std::vector<std::string> names;  ///< header names; empty when the file has no header
@@ -59,8 +63,8 @@ struct Table {
   std::vector<std::string> warnings;     ///< e.g. "skipped 3 malformed lines (first at line 17)"
   std::size_t skipped_lines = 0;         ///< bad lines skipped (only with skip_bad_lines)
 
-  Eigen::Index rows() const { return data.rows(); }
-  Eigen::Index cols() const { return data.cols(); }
+  Eigen::Index rows() const { return data.rows(); }  ///< number of data rows
+  Eigen::Index cols() const { return data.cols(); }  ///< number of columns
   /// Index of a column given by header name or 1-based number; throws InputError
   /// "FILE: no column 'x' (columns: a, b, c)". A header name takes precedence over a number;
   /// a name that appears twice in the header is an InputError (ambiguous).
@@ -87,24 +91,27 @@ void require_increasing_time(const Table& table, Eigen::Index time_column);
 
 // ---- dropped samples -----------------------------------------------------------------------
 
+/// Options of detect_gaps.
 struct GapOptions {
   /// An interval longer than ratio × the median interval is a gap (> 1, finite).
   double ratio = 1.5;
 };
 
+/// One interval of the time column that is longer than GapOptions::ratio × the median interval.
 struct TimeGap {
   Eigen::Index row = 0;         ///< 0-based row just after the gap
   std::size_t line_before = 0;  ///< file line of the last sample before the gap
   std::size_t line_after = 0;   ///< file line of the first sample after it
-  double t_before_s = 0.0;
-  double t_after_s = 0.0;
+  double t_before_s = 0.0;      ///< time of the last sample before the gap [s]
+  double t_after_s = 0.0;       ///< time of the first sample after the gap [s]
   double interval_s = 0.0;      ///< t_after_s − t_before_s
   std::size_t missing = 0;      ///< estimated dropped samples: round(interval/median) − 1, ≥ 1
 };
 
+/// Result of detect_gaps.
 struct GapReport {
-  double median_interval_s = 0.0;
-  std::vector<TimeGap> gaps;
+  double median_interval_s = 0.0;     ///< median of the sampling intervals of the time column [s]
+  std::vector<TimeGap> gaps;          ///< every gap, in file order (empty: no dropped samples)
   std::size_t missing_samples = 0;    ///< sum of TimeGap::missing
   std::vector<std::string> warnings;  ///< one summary line when there are gaps, else empty
 };
@@ -114,6 +121,7 @@ struct GapReport {
 /// throws InputError otherwise or on a bad ratio. Does not modify the data.
 GapReport detect_gaps(const Table& table, Eigen::Index time_column, const GapOptions& options = {});
 
+/// Options of resample_uniform.
 struct ResampleOptions {
   /// Grid spacing [s]; 0 uses the median sampling interval of the time column.
   double dt_s = 0.0;
@@ -146,14 +154,16 @@ class TableStream {
   static TableStream from_text(std::string_view text, const std::string& name,
                                const TableReadOptions& options = {},
                                std::size_t chunk_bytes = std::size_t{1} << 20);
+  /// Takes over the open file and position of the other stream, which must not be used after.
   TableStream(TableStream&&) noexcept;
+  /// Closes this stream's file and takes over the other's, which must not be used after.
   TableStream& operator=(TableStream&&) noexcept;
   ~TableStream();
 
-  const std::string& source() const;
+  const std::string& source() const;  ///< the file name (or `name` of from_text), used in messages
   const std::vector<std::string>& names() const;  ///< header names; empty without a header
-  std::size_t columns() const;
-  char delimiter() const;  ///< ',', '\t', ';' or ' ' (runs of blanks)
+  std::size_t columns() const;  ///< number of columns of every data row (detected or from the header)
+  char delimiter() const;  ///< comma, tab (\\t), semicolon, or space (any run of blanks)
 
   /// Advances to the next data row; false at the end of the file. Throws InputError on a bad line
   /// (unless skip_bad_lines), and at the end if the file had no valid data row.
@@ -162,8 +172,8 @@ class TableStream {
   /// next call of next().
   std::span<const double> row() const;
   std::size_t line() const;  ///< 1-based file line of the current row
-  std::size_t rows_read() const;
-  std::size_t skipped_lines() const;
+  std::size_t rows_read() const;      ///< data rows returned by next() so far
+  std::size_t skipped_lines() const;  ///< bad lines skipped so far (only with skip_bad_lines)
   /// After the end: a summary of skipped lines (empty if none).
   std::vector<std::string> warnings() const;
 
@@ -173,12 +183,13 @@ class TableStream {
   std::unique_ptr<Impl> impl_;
 };
 
+/// What for_each_row saw, at the end of the file (the TableStream accessors of the same names).
 struct StreamSummary {
-  std::vector<std::string> names;
-  std::size_t columns = 0;
-  std::size_t rows = 0;
-  std::size_t skipped_lines = 0;
-  std::vector<std::string> warnings;
+  std::vector<std::string> names;     ///< header names; empty without a header
+  std::size_t columns = 0;            ///< number of columns of every row
+  std::size_t rows = 0;               ///< data rows passed to the callback
+  std::size_t skipped_lines = 0;      ///< bad lines skipped (only with skip_bad_lines)
+  std::vector<std::string> warnings;  ///< summary of skipped lines (empty if none)
 };
 
 /// Calls `row(values, line)` for every data row of `path` in file order, in constant memory.

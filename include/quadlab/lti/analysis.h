@@ -9,6 +9,8 @@ namespace quadlab::lti {
 
 /// Eigenvalues of A, sorted by real part then imaginary part (ascending).
 ComplexVector poles(const StateSpace& sys);
+/// Eigenvalues of the square matrix A (n × n → n), sorted as poles(); empty for a 0×0 matrix.
+/// Throws NumericalError if the eigenvalue iteration does not converge.
 ComplexVector sorted_eigenvalues(const Eigen::Ref<const Matrix>& A);
 
 /// Steady-state gain G(0) = D − C A⁻¹ B (continuous) or G(1) = D + C (I − A)⁻¹ B (discrete).
@@ -16,13 +18,15 @@ ComplexVector sorted_eigenvalues(const Eigen::Ref<const Matrix>& A);
 /// (MATLAB's dcgain convention); computed by a rank-revealing solve, never by inverting A.
 Matrix dc_gain(const StateSpace& sys);
 
+/// Result of numerical_rank.
+struct RankResult {
+  Eigen::Index rank = 0;    ///< number of singular values strictly above `tolerance`
+  double tolerance = 0.0;   ///< the threshold used (given or MATLAB's default)
+  Vector singular_values;   ///< all min(rows, cols) singular values, in decreasing order
+};
 /// Numerical rank by SVD: the number of singular values above
 /// tol = max(rows, cols) · σ_max · eps (MATLAB's rank default) unless `tol` > 0 is given.
-struct RankResult {
-  Eigen::Index rank = 0;
-  double tolerance = 0.0;
-  Vector singular_values;
-};
+/// An empty matrix has rank 0 (and no singular values).
 RankResult numerical_rank(const Eigen::Ref<const Matrix>& M, double tol = 0.0);
 
 /// Controllability matrix [B, AB, …, A^{n−1}B] (nx × nx·nu).

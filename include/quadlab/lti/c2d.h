@@ -19,12 +19,14 @@
 
 namespace quadlab::lti {
 
+/// Discretization method of c2d (see the file comment for the realisation each returns).
 enum class Discretization {
   kZoh,     ///< zero-order hold: input constant over each sample interval
   kTustin,  ///< bilinear transform s = (2/T)(z − 1)/(z + 1), optionally prewarped
   kFoh,     ///< first-order hold: input linear between samples (triangle hold, non-causal)
 };
 
+/// Options of c2d.
 struct C2dOptions {
   /// Tustin only: frequency [rad/s] at which the discrete and continuous frequency responses are
   /// made to match exactly (MATLAB's c2d(sys, T, opts) with PrewarpFrequency). 0: no prewarp.
@@ -41,15 +43,16 @@ struct C2dOptions {
 /// Throws InputError if M is not square or has non-finite entries. A 0×0 matrix gives 0×0.
 Matrix expm(const Eigen::Ref<const Matrix>& M);
 
+/// The two matrices of the ZOH recursion x[k+1] = Φ x[k] + Γ u[k] (zoh_maps).
+struct ZohMaps {
+  Matrix Phi;    ///< Φ = e^{AT} (nx × nx)
+  Matrix Gamma;  ///< Γ = ∫₀ᵀ e^{Aτ}dτ·B (nx × nu)
+};
 /// The ZOH maps of ẋ = Ax + Bu over one step T [s]: Φ = e^{AT} (nx × nx) and
 /// Γ = ∫₀ᵀ e^{Aτ}dτ·B (nx × nu), i.e. e^{[A B; 0 0]T} = [Φ Γ; 0 I] (Van Loan 1978). Same algorithm
 /// as `expm` on the (nx+nu)-square block matrix, but every product and the Padé solve use only its
 /// nonzero nx-row blocks (about 40 % fewer flops for 16 states and 4 inputs).
 /// Throws InputError on mismatched sizes, non-finite entries or T ≤ 0 / non-finite.
-struct ZohMaps {
-  Matrix Phi;
-  Matrix Gamma;
-};
 ZohMaps zoh_maps(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B, double T);
 
 /// Discretizes a continuous system with sample time `Ts` [s] by `method`.

@@ -14,9 +14,9 @@ namespace quadlab::lti {
 
 /// A simulated response on N samples: t [s] (N), outputs y (ny × N), states x (nx × N).
 struct TimeResponse {
-  Vector t;
-  Matrix y;
-  Matrix x;
+  Vector t;  ///< sample times [s] (N)
+  Matrix y;  ///< outputs, ny × N: column k is y(t[k])
+  Matrix x;  ///< states, nx × N: column k is x(t[k])
 };
 
 /// How the input is interpolated between samples (continuous systems only).
@@ -25,7 +25,9 @@ enum class InputHold {
   kFoh,  ///< u(t) linear between u[k] and u[k+1] (MATLAB lsim 'foh')
 };
 
+/// Options of lsim.
 struct LsimOptions {
+  /// Inter-sample behaviour of the input (continuous systems; discrete systems ignore it).
   InputHold hold = InputHold::kZoh;
   /// Initial state x(t0) (nx); empty means zero.
   Vector x0;

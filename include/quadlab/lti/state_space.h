@@ -12,6 +12,8 @@
 
 namespace quadlab::lti {
 
+/// A validated LTI system (A, B, C, D, Ts); see the file comment for the equations and sizes.
+/// Immutable after construction, so every StateSpace in hand has consistent, finite matrices.
 class StateSpace {
  public:
   /// Builds and validates a system. `Ts` is the sample time in seconds; 0 means continuous.
@@ -21,17 +23,17 @@ class StateSpace {
   /// A system with C = I (all states measured) and D = 0.
   static StateSpace full_state(Matrix A, Matrix B, double Ts = 0.0);
 
-  const Matrix& A() const { return A_; }
-  const Matrix& B() const { return B_; }
-  const Matrix& C() const { return C_; }
-  const Matrix& D() const { return D_; }
+  const Matrix& A() const { return A_; }  ///< state matrix, nx × nx
+  const Matrix& B() const { return B_; }  ///< input matrix, nx × nu
+  const Matrix& C() const { return C_; }  ///< output matrix, ny × nx
+  const Matrix& D() const { return D_; }  ///< feedthrough matrix, ny × nu
   /// Sample time [s]; 0 for a continuous system.
   double Ts() const { return Ts_; }
-  bool is_discrete() const { return Ts_ > 0.0; }
+  bool is_discrete() const { return Ts_ > 0.0; }  ///< true when Ts > 0
 
-  Eigen::Index nx() const { return A_.rows(); }
-  Eigen::Index nu() const { return B_.cols(); }
-  Eigen::Index ny() const { return C_.rows(); }
+  Eigen::Index nx() const { return A_.rows(); }  ///< number of states (may be 0)
+  Eigen::Index nu() const { return B_.cols(); }  ///< number of inputs
+  Eigen::Index ny() const { return C_.rows(); }  ///< number of outputs
 
  private:
   Matrix A_, B_, C_, D_;

@@ -33,25 +33,30 @@
 
 namespace quadlab::lti {
 
+/// The definitions' parameters (MATLAB's stepinfo options of the same meaning).
 struct StepInfoOptions {
   /// SettlingTimeThreshold: half-width of the settling band as a fraction of |Δ| (0 < ST < 1).
   double settling_band = 0.02;
-  /// RiseTimeLimits as fractions of Δ (0 ≤ lo < hi ≤ 1).
+  /// RiseTimeLimits, lower: fraction lo of Δ where the rise time starts (0 ≤ lo < hi).
   double rise_low = 0.1;
+  /// RiseTimeLimits, upper: fraction hi of Δ where the rise time ends (lo < hi ≤ 1); also the
+  /// level after which SettlingMin/Max are taken.
   double rise_high = 0.9;
 };
 
+/// Step-response metrics (definitions in the file comment). Times are seconds from the step;
+/// levels are in the units of y. Each metric is nullopt when it does not exist, with a note.
 struct StepInfo {
-  std::optional<double> rise_time_s;
-  std::optional<double> settling_time_s;
-  std::optional<double> settling_min;
-  std::optional<double> settling_max;
-  std::optional<double> overshoot_percent;
-  std::optional<double> undershoot_percent;
-  std::optional<double> peak;
-  std::optional<double> peak_time_s;
-  std::optional<double> delay_time_s;
-  std::optional<double> rise_time_0to100_s;
+  std::optional<double> rise_time_s;         ///< RiseTime: from L(lo) to L(hi) [s]
+  std::optional<double> settling_time_s;     ///< SettlingTime: last exit from the band [s]
+  std::optional<double> settling_min;        ///< SettlingMin: min of y after reaching L(hi)
+  std::optional<double> settling_max;        ///< SettlingMax: max of y after reaching L(hi)
+  std::optional<double> overshoot_percent;   ///< Overshoot beyond yf, % of |Δ| (≥ 0)
+  std::optional<double> undershoot_percent;  ///< Undershoot: initial motion away from yf, % of |Δ|
+  std::optional<double> peak;                ///< Peak: max |y − y0| (units of y)
+  std::optional<double> peak_time_s;         ///< PeakTime: when Peak occurs [s]; null if t → ∞
+  std::optional<double> delay_time_s;        ///< DelayTime: first reaching L(0.5) [s]
+  std::optional<double> rise_time_0to100_s;  ///< first reaching yf = L(1) [s] (thesis 001)
   double y_initial = 0.0;  ///< y0 used (0 for a system; estimated or given for data)
   double y_final = 0.0;    ///< yf used (DC gain for a system; estimated or given for data)
   std::vector<std::string> notes;  ///< why a metric is missing, how y0/yf were estimated, …
@@ -69,12 +74,17 @@ struct StepInfo {
 StepInfo step_info(const StateSpace& sys, Eigen::Index input = 0, Eigen::Index output = 0,
                    const StepInfoOptions& options = {});
 
+/// Options of step_info on sampled data: the definitions' parameters, and how y0 and yf are
+/// obtained when they are not given.
 struct DataStepInfoOptions {
-  StepInfoOptions metrics;
+  StepInfoOptions metrics;  ///< settling band and rise limits, as for a system
   /// Time [s] at which the step is applied; samples before it only estimate y0. NaN: t[0].
   double step_time_s = std::numeric_limits<double>::quiet_NaN();
-  /// y0 and yf when known (e.g. the reference). Otherwise estimated:
+  /// y0 when known (e.g. the reference before the step); nullopt: estimated over
+  /// initial_window_s.
   std::optional<double> y_initial;
+  /// yf when known (e.g. the reference after the step); nullopt: estimated over
+  /// final_window_fraction.
   std::optional<double> y_final;
   /// y0 = mean of y over [step_time − initial_window_s, step_time] (0: the last sample at or
   /// before the step time).

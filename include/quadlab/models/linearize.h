@@ -18,8 +18,8 @@ namespace quadlab::models {
 
 /// An operating point: state and input.
 struct TrimPoint {
-  State6 x = State6::Zero();
-  Input6 u = Input6::Zero();
+  State6 x = State6::Zero();  ///< x̄, the 12 states in StateIndex order [m, m/s, rad, rad/s]
+  Input6 u = Input6::Zero();  ///< ū = [U1 (N), U2 U3 U4 (N·m)]
 };
 
 /// The hover trim of eq. 3.9–3.10 at position (x, y, z) [m]: zero velocity, attitude and rates,
@@ -28,7 +28,7 @@ TrimPoint hover_trim(const QuadrotorParams& P, const Eigen::Vector3d& position_m
 
 /// ẋ = f(x̄, ū) + A (x − x̄) + B (u − ū) to first order.
 struct Linearization {
-  TrimPoint trim;
+  TrimPoint trim;                   ///< (x̄, ū), the point linearized about
   Matrix A;                         ///< ∂f/∂x, 12×12
   Matrix B;                         ///< ∂f/∂u, 12×4
   State6 f_at_trim;                 ///< f(x̄, ū): zero at an equilibrium
@@ -51,21 +51,30 @@ Linearization linearize_hover(const QuadrotorParams& P);
 ///   xy:       states [x y vx vy], inputs [φ θ] (the angles act as inputs; eq. 3.54)
 /// C selects the controlled outputs: altitude [z], attitude [φ θ ψ], xy [x y]; D = 0.
 struct HoverSubsystems {
-  lti::StateSpace altitude;
-  lti::StateSpace attitude;
-  lti::StateSpace xy;
+  lti::StateSpace altitude;  ///< states [z vz], input [U1], output [z]
+  lti::StateSpace attitude;  ///< states [vx vy φ θ ψ p q r], inputs [L M N], outputs [φ θ ψ]
+  lti::StateSpace xy;        ///< states [x y vx vy], inputs [φ θ], outputs [x y]
+  ///@{
+  /// Names of each subsystem's states in its state order, as state_name() spells them
+  /// ("z", "vz"; "vx", …, "phi", …, "r"; "x", "y", "vx", "vy").
   std::vector<std::string> altitude_states, attitude_states, xy_states;
+  ///@}
+  ///@{
+  /// Names of each subsystem's inputs: {"U1"}, {"L", "M", "N"}, {"phi", "theta"}.
   std::vector<std::string> altitude_inputs, attitude_inputs, xy_inputs;
+  ///@}
   /// Largest |entry| of the full hover A, B that couples a subsystem to states or inputs outside
   /// it (0 at hover: the split of eq. 3.16 is exact there).
   double neglected_coupling = 0.0;
 };
+/// The three subsystems of HoverSubsystems, cut from linearize_hover(P). Throws InputError
+/// (QuadrotorParams::validate) for invalid parameters.
 HoverSubsystems hover_subsystems(const QuadrotorParams& P);
 
 /// One open-loop transfer function of eq. 3.18: output(s)/input(s) = gain / s².
 struct DoubleIntegratorTf {
-  std::string output;
-  std::string input;
+  std::string output;  ///< controlled output, a state name: "x", "y", "z", "phi", "theta", "psi"
+  std::string input;   ///< driving input: "theta", "phi" (angles as inputs), "U1" … "U4"
   double gain = 0.0;  ///< [output unit / (input unit · s²)]
 };
 

@@ -23,8 +23,8 @@ using RotorSpeeds = Eigen::Vector4d;  ///< Ω1..Ω4 [rad/s], rotor order of the 
 
 /// Rotor-speed limits [rad/s]. `max_rad_s` = +∞ disables the upper limit.
 struct RotorLimits {
-  double min_rad_s = 0.0;
-  double max_rad_s = std::numeric_limits<double>::infinity();
+  double min_rad_s = 0.0;  ///< lowest speed a rotor is commanded to [rad/s] (≥ 0)
+  double max_rad_s = std::numeric_limits<double>::infinity();  ///< highest speed [rad/s] (> min)
   /// Throws InputError unless 0 ≤ min < max (max may be +∞) and both are not NaN.
   void validate(const std::string& where = "") const;
 };
@@ -32,9 +32,9 @@ struct RotorLimits {
 /// Result of an allocation: the rotor speeds actually commanded, the inputs they produce, and
 /// whether any rotor was clipped.
 struct Allocation {
-  RotorSpeeds rotor_speeds_rad_s = RotorSpeeds::Zero();
+  RotorSpeeds rotor_speeds_rad_s = RotorSpeeds::Zero();  ///< Ω1..Ω4 commanded, within the limits [rad/s]
   Input6 achieved = Input6::Zero();  ///< mix(rotor_speeds): equals the request if not saturated
-  bool saturated = false;
+  bool saturated = false;  ///< true if some rotor was clipped (or the request was not finite)
 };
 
 /// The linear map between squared rotor speeds and U (eq. 3.3) and its exact inverse.
@@ -54,8 +54,9 @@ class Mixer {
   /// achieved input is mix(Ω). Never throws; non-finite requests give NaN speeds and saturated.
   Allocation allocate(const Input6& u, const RotorLimits& limits) const;
 
-  /// The 4×4 mixing matrix M and its inverse.
+  /// The 4×4 mixing matrix M of eq. 3.3: U = M·[Ω1² … Ω4²].
   const Eigen::Matrix4d& matrix() const { return M_; }
+  /// M⁻¹, computed once at construction: [Ω1² … Ω4²] = M⁻¹·U.
   const Eigen::Matrix4d& inverse() const { return M_inv_; }
 
  private:

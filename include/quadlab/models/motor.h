@@ -9,10 +9,11 @@
 
 namespace quadlab::models {
 
+/// The first-order motor lag of the file comment, applied to each rotor's speed.
 struct MotorLag {
   double time_constant_s = 0.0;  ///< τ [s]; 0 = no lag (rotor speed follows the command)
 
-  bool enabled() const { return time_constant_s > 0.0; }
+  bool enabled() const { return time_constant_s > 0.0; }  ///< true when τ > 0 (rotor speeds are states)
   /// Throws InputError unless τ is finite and ≥ 0.
   void validate(const std::string& where = "") const;
 

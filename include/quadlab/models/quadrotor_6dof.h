@@ -60,11 +60,16 @@ enum InputIndex : int {
   kInputSize  ///< = 4
 };
 
+/// The 12-state vector (StateIndex order) with scalar type S (double, or a dual number for
+/// linearization).
 template <class S>
 using State6T = Eigen::Matrix<S, kStateSize, 1>;
+/// The 4-input vector [U1 U2 U3 U4] (InputIndex order) with scalar type S.
 template <class S>
 using Input6T = Eigen::Matrix<S, kInputSize, 1>;
+/// The 12-state vector in double: x y z [m], vx vy vz [m/s], φ θ ψ [rad], p q r [rad/s].
 using State6 = State6T<double>;
+/// The input vector in double: U1 [N], U2 U3 U4 [N·m].
 using Input6 = Input6T<double>;
 
 /// Which Euler-angle kinematics the model uses (see the file comment).
@@ -77,17 +82,17 @@ enum class Kinematics {
 /// script in its Anexos; Iyy is the script's 0.01638 — Table 4.1's 16.83e-3 does not reproduce
 /// the thesis results, see SPEC.md).
 struct QuadrotorParams {
-  double mass_kg = 1.03;
-  double gravity_m_s2 = 9.81;
-  double Ixx_kg_m2 = 0.01683;
-  double Iyy_kg_m2 = 0.01638;
-  double Izz_kg_m2 = 0.02834;
+  double mass_kg = 1.03;         ///< m, total mass [kg]
+  double gravity_m_s2 = 9.81;    ///< g [m/s²], along +z_W (down)
+  double Ixx_kg_m2 = 0.01683;    ///< moment of inertia about x_B (roll) [kg·m²]
+  double Iyy_kg_m2 = 0.01638;    ///< moment of inertia about y_B (pitch) [kg·m²], the script's value
+  double Izz_kg_m2 = 0.02834;    ///< moment of inertia about z_B (yaw) [kg·m²]
   double arm_length_m = 0.26;              ///< l, rotor centre to centre of mass
   double thrust_coeff_N_s2 = 1.4351e-5;    ///< Kf [N/(rad/s)²], F_i = Kf Ω_i² (eq. 2.21)
   double moment_coeff_N_m_s2 = 2.4086e-7;  ///< Km [N·m/(rad/s)²], M_i = Km Ω_i² (eq. 2.26)
   double rotor_inertia_kg_m2 = 5e-5;       ///< Jr, rotor + shaft + propeller
   double gyro_rotor_speed_rad_s = 250.0;   ///< Ω of the gyroscopic term Jr·Ω (Table 4.1)
-  Kinematics kinematics = Kinematics::kSmallAngle;
+  Kinematics kinematics = Kinematics::kSmallAngle;  ///< Euler-angle kinematics (thesis: small-angle)
 
   /// Throws InputError naming the field if a mass, inertia, arm, coefficient or g is not
   /// positive and finite, or Jr/Ω is negative or non-finite. `where` prefixes the field names
@@ -105,15 +110,21 @@ struct QuadrotorParams {
 
 /// Parses "small-angle" / "full-euler"; throws InputError listing the accepted names.
 Kinematics parse_kinematics(const std::string& name);
+/// "small-angle" or "full-euler", the names parse_kinematics accepts.
 const char* to_string(Kinematics k);
 
 /// Sines and cosines of the three Euler angles, computed once and shared by the translational
 /// and kinematic equations.
 template <class S>
 struct AttitudeTrig {
+  ///@{
+  /// sin and cos of roll φ, pitch θ and yaw ψ: sphi = sin φ, cphi = cos φ, stheta = sin θ, ….
   S sphi, cphi, stheta, ctheta, spsi, cpsi;
+  ///@}
 };
 
+/// The sines and cosines of φ, θ, ψ [rad], by the sin and cos of namespace std or those found by
+/// argument-dependent lookup for S (dual numbers).
 template <class S>
 AttitudeTrig<S> attitude_trig(const S& phi, const S& theta, const S& psi) {
   using std::cos;

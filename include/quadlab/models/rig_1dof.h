@@ -30,14 +30,16 @@ namespace quadlab::models {
 
 /// Affine thrust curve F = slope·δ + intercept, δ the PWM pulse width [µs].
 struct ThrustLine {
-  double slope_N_per_us = 0.0;
-  double intercept_N = 0.0;
+  double slope_N_per_us = 0.0;  ///< k, thrust per µs of pulse width [N/µs] (> 0)
+  double intercept_N = 0.0;     ///< a, the line's value at δ = 0 [N] (an extrapolation)
+  /// F [N] at pulse width `signal_us` [µs]; not clipped (a negative value is possible).
   double thrust_N(double signal_us) const { return slope_N_per_us * signal_us + intercept_N; }
 };
 
+/// The rig's physical parameters, SI units (checked by validate()).
 struct Rig1DofParameters {
-  double inertia_kg_m2 = 0.0;  ///< Jx about the pivot
-  double arm_length_m = 0.0;   ///< l, pivot to each motor axis
+  double inertia_kg_m2 = 0.0;  ///< Jx about the pivot [kg·m²]
+  double arm_length_m = 0.0;   ///< l, pivot to each motor axis [m]
   ThrustLine motor4;           ///< raises φ (positive torque)
   ThrustLine motor2;           ///< lowers φ
 };
@@ -46,6 +48,10 @@ struct Rig1DofParameters {
 /// positive.
 void validate(const Rig1DofParameters& p);
 
+/// Which reading of the thesis's units rig_linear_model builds (the table in the file comment):
+/// kAsPublished (k in mN/µs, states in degrees: the thesis's B), kPhysical (SI, radians),
+/// kPhysicalDegrees (SI plant, states in degrees, what the firmware's law faces), kAppendixA
+/// (Appendix A's script, arm length dropped).
 enum class Rig1DofVariant { kAsPublished, kPhysical, kPhysicalDegrees, kAppendixA };
 
 /// "as_published", "physical", "physical_deg", "appendix_a".
@@ -68,12 +74,16 @@ struct RigPlantOptions {
   /// constant torque) and thrust is clipped at 0 (a propeller does not pull). false: thrust
   /// deviations only, Fi = kᵢ(δᵢ − base) — the linear model's assumption.
   bool affine_thrust = true;
+  /// The operating pulse width both motors sit at [µs]; the deviation model (affine_thrust
+  /// false) and the linear model measure δ from it.
   double base_signal_us = 1300.0;
   /// First-order lag of each motor's thrust towards its commanded value, τ·Ḟ = F_cmd − F.
   bool motor_lag = true;
+  /// τ of the motor lag [s] (> 0; used only with motor_lag).
   double motor_time_constant_s = 0.05;
   /// Viscous friction at the pivot, c [N·m·s/rad].
   bool friction = true;
+  /// c [N·m·s/rad] (≥ 0; used only with friction).
   double viscous_friction_N_m_s_per_rad = 0.002;
 };
 
@@ -95,8 +105,10 @@ struct RigDynamicsCoefficients {
   double friction_over_inertia = 0.0;  ///< c/Jx [1/s] (0 with friction off)
   double inv_inertia = 0.0;            ///< 1/Jx
   double inv_motor_tau = 0.0;          ///< 1/τ [1/s] (0 with the lag off)
-  bool motor_lag = false;
+  bool motor_lag = false;              ///< RigPlantOptions::motor_lag: thrusts are states
 };
+/// The coefficients of rig_dynamics for `p` and `o`. Does not validate: call validate(p) first
+/// (a zero Jx or τ would give infinite coefficients).
 RigDynamicsCoefficients rig_coefficients(const Rig1DofParameters& p, const RigPlantOptions& o);
 
 /// ẋ for given commanded thrusts [N] (what rig_dynamics computes from the signals first); inline
@@ -130,6 +142,7 @@ RigState rig_rest_state(const Rig1DofParameters& p, const RigPlantOptions& o,
 // ---------------------------------------------------------------------------------------------
 // MPU6050 and the firmware's attitude estimate (Appendix B, `angulo()`)
 
+/// The sensor and filter model of Mpu6050 (noise, bias, quantization, filter weight, seed).
 struct Mpu6050Options {
   /// false: ideal sensing, the law sees the true angle [deg] and rate [deg/s].
   bool enabled = true;
@@ -145,13 +158,14 @@ struct Mpu6050Options {
 
 /// What the firmware's control law reads: Total_angle[1] [deg] and Gyro_angle[1] [deg/s].
 struct RigMeasurement {
-  double angle_deg = 0.0;
-  double rate_deg_s = 0.0;
+  double angle_deg = 0.0;   ///< filtered roll angle estimate [deg] (Total_angle[1])
+  double rate_deg_s = 0.0;  ///< gyro roll rate, with bias, noise and quantization [deg/s] (Gyro_angle[1])
 };
 
 /// The MPU6050 plus the complementary filter, stepped once per control period.
 class Mpu6050 {
  public:
+  /// A sensor with options `o` (not validated), filter at angle 0, noise seeded with o.seed.
   explicit Mpu6050(const Mpu6050Options& o);
   /// Restarts the filter at angle 0 (the firmware's initial Total_angle) and the noise sequence.
   void reset();
@@ -159,7 +173,7 @@ class Mpu6050 {
   /// with elapsed time `dt_s`. The accelerometer sees gravity only (the sensor sits on the pivot
   /// axis): a = (−sin φ, 0, cos φ) g; the firmware's acc_angle = atan(−ax/√(ay² + az²)).
   RigMeasurement read(double angle_rad, double rate_rad_s, double dt_s);
-  const Mpu6050Options& options() const { return o_; }
+  const Mpu6050Options& options() const { return o_; }  ///< the options given at construction
 
  private:
   Mpu6050Options o_;

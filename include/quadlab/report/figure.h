@@ -36,7 +36,8 @@ enum class SeriesStyle {
   kBars,     ///< vertical bars of width `bar_width` centred at x (comparisons)
 };
 
-/// Marker shape for kPoints / kLinePoints.
+/// Marker shape for kPoints / kLinePoints. kAuto takes the next shape of a fixed cycle (circle,
+/// square, triangle, diamond, cross, plus, dot) by the series' position in its subplot.
 enum class Marker { kAuto, kCross, kCircle, kSquare, kTriangle, kDiamond, kPlus, kDot };
 
 /// Where a subplot's legend goes.
@@ -44,11 +45,11 @@ enum class LegendPosition {
   kAuto,          ///< below the axes (never covers data); none if no series has a name
   kBelow,         ///< below the axes, horizontal, several columns
   kOutsideRight,  ///< right of the axes, one column
-  kInsideTopRight,
-  kInsideTopLeft,
-  kInsideBottomRight,
-  kInsideBottomLeft,
-  kNone,
+  kInsideTopRight,     ///< inside the axes, top right corner (may cover data)
+  kInsideTopLeft,      ///< inside the axes, top left corner (may cover data)
+  kInsideBottomRight,  ///< inside the axes, bottom right corner (may cover data)
+  kInsideBottomLeft,   ///< inside the axes, bottom left corner (may cover data)
+  kNone,               ///< no legend
 };
 
 /// How strings (titles, labels, series names) are interpreted.
@@ -67,11 +68,11 @@ struct Series {
         color(std::move(color_)) {}
 
   std::string name;  ///< legend entry; empty = not in the legend
-  std::vector<double> x;
-  std::vector<double> y;
+  std::vector<double> x;  ///< abscissae, in the units of the subplot's xlabel
+  std::vector<double> y;  ///< ordinates, same length as x
   std::vector<double> z;  ///< only for 3-D subplots (Subplot::three_d); must be empty otherwise
-  SeriesStyle style = SeriesStyle::kLine;
-  Marker marker = Marker::kAuto;
+  SeriesStyle style = SeriesStyle::kLine;  ///< how the series is drawn
+  Marker marker = Marker::kAuto;           ///< marker shape (kPoints and kLinePoints only)
   std::string color;         ///< "#rrggbb"; empty = next colour of the cycle
   double line_width = 1.5;   ///< in gnuplot line-width units (1 ≈ 1 px at 96 dpi)
   double marker_size = 1.0;  ///< gnuplot point-size multiplier
@@ -80,35 +81,39 @@ struct Series {
 
 /// A closed interval of an axis, min < max.
 struct Range {
-  double min = 0.0;
-  double max = 1.0;
+  double min = 0.0;  ///< lower end, in axis units
+  double max = 1.0;  ///< upper end, in axis units (> min)
 };
 
 /// A horizontal or vertical reference line across the whole subplot (e.g. the ±2 % settling band
 /// or a settling-time marker). Not part of the CSV (it is annotation, not data).
 struct ReferenceLine {
-  enum class Axis { kX, kY };  ///< kX: vertical line at x = value; kY: horizontal at y = value
-  Axis axis = Axis::kY;
-  double value = 0.0;
-  std::string color = "#7f7f7f";
+  /// Which coordinate is fixed: kX draws a vertical line at x = value, kY a horizontal one at
+  /// y = value.
+  enum class Axis { kX, kY };
+  Axis axis = Axis::kY;            ///< kX: vertical line, kY: horizontal line
+  double value = 0.0;              ///< where the line is, in that axis' units
+  std::string color = "#7f7f7f";   ///< "#rrggbb"
   SeriesStyle style = SeriesStyle::kDashed;  ///< kLine, kDashed or kDotted
 };
 
 /// A text label placed at data coordinates (x, y), with an optional small dot at the point.
 struct Annotation {
-  double x = 0.0;
-  double y = 0.0;
-  std::string text;
-  bool dot = false;
-  /// Offset of the text from the point, in character widths/heights.
+  double x = 0.0;     ///< x of the point, in x-axis units
+  double y = 0.0;     ///< y of the point, in y-axis units
+  std::string text;   ///< the label (interpreted per Figure::markup)
+  bool dot = false;   ///< also draw a small dark dot at (x, y)
+  ///@{
+  /// Offset of the text from the point, in character widths (dx) and heights (dy).
   double dx_chars = 0.5;
   double dy_chars = 0.5;
+  ///@}
 };
 
 /// A custom x tick: label `text` at x = `value` (bar charts).
 struct Tick {
-  double value = 0.0;
-  std::string text;
+  double value = 0.0;  ///< position on the x axis, in x units
+  std::string text;    ///< the label shown there
 };
 
 /// One set of axes.
@@ -118,7 +123,10 @@ struct Subplot {
   std::string ylabel;  ///< with unit, e.g. "θ [deg]"
   std::string zlabel;  ///< 3-D only
   std::vector<Series> series;  ///< at least one
-  std::optional<Range> xrange, yrange, zrange;  ///< unset = from the data (see file comment)
+  ///@{
+  /// Axis limits; unset = from the data (see the file comment). zrange only in 3-D.
+  std::optional<Range> xrange, yrange, zrange;
+  ///@}
   bool log_x = false;  ///< logarithmic x axis (data must be > 0)
   bool log_y = false;  ///< logarithmic y axis (data must be > 0)
   bool equal_aspect = false;  ///< one unit of x has the length of one unit of y (pole maps);
@@ -126,20 +134,20 @@ struct Subplot {
   bool three_d = false;       ///< 3-D line plot (every series has z)
   double view_rot_x_deg = 60.0;  ///< 3-D view: rotation about the screen x axis [deg]
   double view_rot_z_deg = 30.0;  ///< 3-D view: rotation about the z axis [deg]
-  LegendPosition legend = LegendPosition::kAuto;
-  std::vector<ReferenceLine> reference_lines;
-  std::vector<Annotation> annotations;
+  LegendPosition legend = LegendPosition::kAuto;  ///< where the legend goes
+  std::vector<ReferenceLine> reference_lines;     ///< lines across the axes (bands, markers)
+  std::vector<Annotation> annotations;            ///< text labels at data points
   std::vector<Tick> xticks;  ///< custom x ticks (replace the numeric ones); empty = automatic
 };
 
 /// A figure: a title over a grid of subplots filled row by row.
 struct Figure {
-  std::string title;
+  std::string title;              ///< shown above the grid; also names the figure in messages
   std::vector<Subplot> subplots;  ///< at least one
   int columns = 1;                ///< subplot grid columns (rows = ceil(n / columns))
   int width_px = 900;             ///< SVG/PNG width [px]
   int height_px = 0;              ///< SVG/PNG height [px]; 0 = 80 + 320 per subplot row
-  TextMarkup markup = TextMarkup::kPlain;
+  TextMarkup markup = TextMarkup::kPlain;  ///< how every string of the figure is interpreted
 };
 
 /// How render_figure runs gnuplot and what it writes.
@@ -148,9 +156,9 @@ struct RenderOptions {
   /// else "gnuplot".
   std::string gnuplot;
   double timeout_s = 60.0;  ///< gnuplot is killed after this many seconds of wall time
-  bool svg = true;
-  bool png = true;
-  bool csv = true;
+  bool svg = true;  ///< write `<stem>.svg`
+  bool png = true;  ///< write `<stem>.png`
+  bool csv = true;  ///< write `<stem>.csv` (the plotted data)
   double png_scale = 1.0;  ///< PNG size = SVG size × png_scale (e.g. 2 for print)
   /// Largest number of points of one series handed to gnuplot (0 = all). Longer series are
   /// thinned without visible change (see gnuplot_data); the CSV always has every point.
@@ -159,9 +167,9 @@ struct RenderOptions {
 
 /// The files render_figure wrote (empty path = not requested).
 struct RenderedFigure {
-  std::filesystem::path svg;
-  std::filesystem::path png;
-  std::filesystem::path csv;
+  std::filesystem::path svg;  ///< `<stem>.svg`, or empty
+  std::filesystem::path png;  ///< `<stem>.png`, or empty
+  std::filesystem::path csv;  ///< `<stem>.csv`, or empty
   std::string title;  ///< the figure's title
 };
 
@@ -178,7 +186,7 @@ void validate_figure(const Figure& fig);
 std::string figure_csv(const Figure& fig);
 
 /// The gnuplot commands that draw `fig` once the terminal and output are set, reading the data
-/// from `data_file` (blocks written by figure_data). Exposed for tests and for users who want to
+/// from `data_file` (blocks written by gnuplot_data). Exposed for tests and for users who want to
 /// edit a figure in gnuplot. Throws InputError as validate_figure.
 std::string gnuplot_commands(const Figure& fig, const std::string& data_file);
 

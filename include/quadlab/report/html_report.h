@@ -27,25 +27,25 @@ enum class Verdict {
 /// A row of a result table: a quantity, our value, the thesis's value (as printed, text) and the
 /// verdict; `note` says why (e.g. "thesis truncates digits", "Table 4.2 uses 0–100 % rise").
 struct ResultRow {
-  std::string quantity;
-  std::string ours;
-  std::string thesis;
-  Verdict verdict = Verdict::kNoReference;
-  std::string note;
+  std::string quantity;  ///< what is compared, with its unit, e.g. "settling time [s]"
+  std::string ours;      ///< our value as text (right-aligned when it parses as a number)
+  std::string thesis;    ///< the thesis's value as printed there; empty with kNoReference
+  Verdict verdict = Verdict::kNoReference;  ///< shown in the "reproduced?" column and counted
+  std::string note;      ///< why, or where the thesis value comes from; may be empty
 };
 
 /// A result table: columns quantity | ours | thesis | reproduced? | note.
 struct ResultTable {
-  std::string caption;
-  std::vector<ResultRow> rows;
+  std::string caption;          ///< shown above the table
+  std::vector<ResultRow> rows;  ///< in display order
 };
 
 /// A generic table of text cells (e.g. a requirements check or gain matrices). Every row has
 /// header.size() cells (checked when the report is built).
 struct Table {
-  std::string caption;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
+  std::string caption;                         ///< shown above the table
+  std::vector<std::string> header;             ///< column headings
+  std::vector<std::vector<std::string>> rows;  ///< cells as text, header.size() per row
   bool numeric_right_aligned = true;  ///< cells that parse as numbers are right-aligned
 };
 
@@ -56,7 +56,7 @@ struct RunInfo {
   std::vector<std::pair<std::string, std::string>> versions;  ///< e.g. default_versions()
   std::string command;               ///< the command line that produced the report, if known
   std::string study_name;            ///< file name of the study, e.g. "examples/1dof/study.yaml"
-  std::string study_text;            ///< the study file's content, echoed in a <pre>
+  std::string study_text;            ///< the study file's content, echoed verbatim (preformatted)
 };
 
 /// quadlab, compiler, Eigen and gnuplot versions, as (name, version) pairs.
@@ -69,9 +69,10 @@ std::string utc_timestamp();
 std::string html_escape(const std::string& text);
 
 /// Turns gnuplot SVG output into an element that can be inlined in HTML: drops the XML prolog
-/// and DOCTYPE, prefixes every id (and its #references) with `id_prefix` so that several figures
-/// can share one page, and adds role="img" and an aria-label. Throws NumericalError if `svg` has
-/// no <svg> element or contains a <script> or an external reference (http:, https:, file:).
+/// and DOCTYPE, prefixes every id (and its `#id` references) with `id_prefix` so that several
+/// figures can share one page, and adds role="img" and an aria-label. Throws NumericalError if
+/// `svg` has no `<svg>` element or contains a `<script>` or an external reference (http:, https:,
+/// file:).
 std::string inline_svg(const std::string& svg, const std::string& id_prefix,
                        const std::string& label);
 
@@ -101,8 +102,13 @@ class HtmlReport {
 
   /// Number of result rows with each verdict, for summaries.
   struct Counts {
+    ///@{
+    /// Result rows (over every results() table) with kReproduced, kNotReproduced and
+    /// kNoReference; `warnings` is the number of warning() calls.
     std::size_t reproduced = 0, not_reproduced = 0, no_reference = 0, warnings = 0;
+    ///@}
   };
+  /// The counts of the blocks added so far.
   Counts counts() const;
 
   /// The complete HTML document. `report_dir` is the directory the file will be written to
@@ -139,7 +145,7 @@ class HtmlReport {
 /// One report found by write_index.
 struct IndexEntry {
   std::string name;     ///< the report's directory name (e.g. "1dof")
-  std::string title;    ///< the report's <title>
+  std::string title;    ///< the report's page title (its `<title>` element)
   std::string summary;  ///< the report's summary line (reproduced / not reproduced / warnings)
   std::string href;     ///< relative link, e.g. "1dof/report.html"
 };

@@ -16,6 +16,7 @@ namespace quadlab::report {
 /// A signal sampled at the common time vector of a time-response plot.
 struct NamedSignal {
   NamedSignal() = default;
+  /// A signal with its legend name, samples and look (the members of the same names).
   NamedSignal(std::string name_, std::vector<double> values_,
               SeriesStyle style_ = SeriesStyle::kLine, std::string color_ = {})
       : name(std::move(name_)), values(std::move(values_)), style(style_),
@@ -23,7 +24,7 @@ struct NamedSignal {
 
   std::string name;            ///< legend entry, e.g. "θ (LQR)"
   std::vector<double> values;  ///< same length as the time vector
-  SeriesStyle style = SeriesStyle::kLine;
+  SeriesStyle style = SeriesStyle::kLine;  ///< how the signal is drawn (kStep for sampled signals)
   std::string color;           ///< "#rrggbb", empty = colour cycle
 };
 
@@ -41,7 +42,7 @@ Figure time_response_figure(std::string title, const std::vector<double>& t_s,
 
 /// Poles and zeros of one system (e.g. "open loop", "closed loop").
 struct PoleZeroSet {
-  std::string name;
+  std::string name;     ///< legend entry of the set
   ComplexVector poles;  ///< drawn as × (may be empty if zeros are given)
   ComplexVector zeros;  ///< drawn as ○
   std::string color;    ///< empty = colour cycle
@@ -92,8 +93,11 @@ Figure step_response_figure(std::string title, const std::vector<double>& t_s,
 
 /// A path in 3-D [m].
 struct Path3 {
-  std::string name;
+  std::string name;  ///< legend entry
+  ///@{
+  /// Coordinates of the points [m], in the axes' frame (see trajectory_figure); same length.
   std::vector<double> x, y, z;
+  ///@}
 };
 
 /// A 3-D line plot of the flown path (solid) and its reference (dashed), with a marker at the
@@ -105,8 +109,8 @@ Figure trajectory_figure(std::string title, const Path3& actual, const Path3& re
 
 /// One group of bars (e.g. one controller) with one value per category.
 struct BarGroup {
-  std::string name;
-  std::vector<double> values;
+  std::string name;            ///< legend entry of the group
+  std::vector<double> values;  ///< one value per category, in the categories' order
 };
 
 /// Grouped bar chart: one cluster per category (e.g. "rise time", "overshoot"), one bar per group

@@ -23,8 +23,9 @@ enum class ProgressMode {
   kNever,   ///< never
 };
 
+/// Where and how often Progress draws.
 struct ProgressOptions {
-  ProgressMode mode = ProgressMode::kAuto;
+  ProgressMode mode = ProgressMode::kAuto;  ///< whether to draw at all
   int fd = 2;                   ///< where to draw (2 = standard error)
   double show_after_s = 1.0;    ///< nothing is drawn before this much wall time has passed [s]
   double min_interval_s = 0.1;  ///< minimum wall time between two redraws [s]

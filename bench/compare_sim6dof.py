@@ -4,7 +4,12 @@ quadlab, in a numpy RK4 implementation and, where installed, in GNU Octave m-cod
 end in the same 16-state vector and prints the speed ratios.
 
     /usr/bin/python3 bench/compare_sim6dof.py [--quadlab build/release/bin/quadlab]
-                                              [--octave-steps N] [--no-octave]
+                                              [--octave-steps N] [--no-octave] [--batch N]
+
+With --batch N (default 64; 0 to skip) it also times `quadlab bench sim6dof --batch N` (the batch
+engine, N copies of the trajectory in SIMD lanes) and reports its trajectory-steps/s against numpy.
+The machine's load average is printed before and after: the ratios are only as good as the
+machine's quietness (all implementations run one after another in the same process tree).
 
 The Python and Octave implementations are written independently of the C++ code: the hover
 Jacobians are the analytic eq. 3.16 (with the gyroscopic terms), the LQR gain comes from scipy's
@@ -125,11 +130,17 @@ printf("%%.17g ", N/el); printf("%%.17g ", s); printf("\n");
 """
 
 
-def run_quadlab(binary, steps):
-    out = subprocess.run([binary, "bench", "sim6dof", "--steps", str(steps)], check=True,
-                         capture_output=True, text=True).stdout
+def run_quadlab(binary, steps, batch=0):
+    cmd = [binary, "bench", "sim6dof", "--steps", str(steps)]
+    if batch > 0:
+        cmd += ["--batch", str(batch)]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
     return j["steps_per_second"], np.array(j["final_state"])
+
+
+def load_average():
+    return " ".join(f"{v:.2f}" for v in os.getloadavg())
 
 
 def main():
@@ -138,9 +149,11 @@ def main():
     ap.add_argument("--quadlab", default=os.path.join(here, "..", "build", "release", "bin", "quadlab"))
     ap.add_argument("--octave-steps", type=int, default=5000)
     ap.add_argument("--no-octave", action="store_true")
+    ap.add_argument("--batch", type=int, default=64)
     args = ap.parse_args()
 
     print(f"numpy {np.__version__}, scipy {scipy.__version__}, python {sys.version.split()[0]}")
+    print(f"load average (1, 5, 15 min) before: {load_average()}")
     q_sps, q_state = run_quadlab(args.quadlab, STEPS)
     K = lqr_gain()
     t0 = time.perf_counter()
@@ -148,6 +161,9 @@ def main():
     n_sps = STEPS / (time.perf_counter() - t0)
     diff = np.max(np.abs(n_state - q_state))
     rows = [("quadlab (fast engine)", q_sps, 0.0), ("numpy RK4", n_sps, diff)]
+    if args.batch > 0:
+        b_sps, b_state = run_quadlab(args.quadlab, STEPS, args.batch)
+        rows.insert(1, (f"quadlab batch ({args.batch} traj.)", b_sps, np.max(np.abs(b_state - q_state))))
 
     octave = shutil.which("octave-cli")
     if octave and not args.no_octave:
@@ -170,7 +186,10 @@ def main():
     for name, sps, d in rows:
         print(f"{name:28s} {sps:14.0f} {q_sps / sps:10.1f} {d:14.3g}")
         ok &= d < 1e-8  # the gains of scipy/Octave and quadlab agree to ~1e-12 relative
+    if args.batch > 0:
+        print(f"batch trajectory-steps/s ÷ numpy steps/s: {b_sps / n_sps:.1f}")
     print("same final state (max |Δ| < 1e-8):", "yes" if ok else "NO")
+    print(f"load average (1, 5, 15 min) after: {load_average()}")
     return 0 if ok else 1
 
 

@@ -1,9 +1,14 @@
-// Issue 8: the 6-DOF closed-loop workload (sim/hover_lqi_loop.h) — fast engine and the plain
-// reference implementation in the same run. Items processed = RK4 steps (one control step each).
+// Issue 8: the 6-DOF closed-loop workload (sim/hover_lqi_loop.h) — fast engine, the plain
+// reference implementation and the batch engine (sim/hover_lqi_batch.h) in the same run. Items
+// processed = RK4 steps (one control step each); for the batch, trajectory-steps (N trajectories ×
+// 20,000 steps per iteration).
 //   build/<dir>/bench/sim6dof_bench
 //   valgrind --tool=callgrind build/<dir>/bench/sim6dof_bench --benchmark_filter=Fast ...
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
+#include "quadlab/sim/hover_lqi_batch.h"
 #include "quadlab/sim/hover_lqi_loop.h"
 #include "quadlab/sim/hover_lqi_reference.h"
 
@@ -35,6 +40,23 @@ void BM_Sim6dofPlain(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * w.steps);
 }
 BENCHMARK(BM_Sim6dofPlain)->Unit(benchmark::kMillisecond);
+
+// N copies of the issue-8 trajectory through the batch engine (SIMD lanes across trajectories).
+void BM_Sim6dofBatch(benchmark::State& state) {
+  const HoverLqiWorkload& w = workload();
+  const HoverLqiBatchSimulator batch(HoverLqiController::from_workload(w));
+  const std::vector<HoverLqiTrajectory> trajectories(static_cast<size_t>(state.range(0)), issue8_trajectory(w));
+  HoverLqiBatchOptions opt;
+  opt.steps = w.steps;
+  HoverLqiBatchResult out;
+  for (auto _ : state) {
+    batch.run(trajectories, opt, out);
+    benchmark::DoNotOptimize(out.final_state.data());
+  }
+  state.SetItemsProcessed(state.iterations() * w.steps * state.range(0));
+  state.SetLabel(HoverLqiBatchSimulator::isa());
+}
+BENCHMARK(BM_Sim6dofBatch)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -2,9 +2,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <vector>
 
 #include "command.h"
 #include "quadlab/core/error.h"
+#include "quadlab/sim/hover_lqi_batch.h"
 #include "quadlab/sim/hover_lqi_loop.h"
 
 namespace quadlab::cli {
@@ -15,6 +17,7 @@ void register_bench(CLI::App& app, GlobalOptions&) {
   bench->require_subcommand(1);
   static long steps = 20000;
   static double min_time_s = 0.25;
+  static long batch = 0;
 
   auto* s6 = bench->add_subcommand(
       "sim6dof",
@@ -24,13 +27,54 @@ void register_bench(CLI::App& app, GlobalOptions&) {
   s6->add_option("--steps", steps, "RK4 steps of 1 ms (default 20000 = 20 s)");
   s6->add_option("--min-time", min_time_s,
                  "Repeat the identical run until this much wall time has passed, for a stable rate [s]");
+  static CLI::Option* batch_option = nullptr;
+  batch_option = s6->add_option("--batch", batch,
+                 "Run N copies of the trajectory at once through the batch engine (SIMD lanes across "
+                 "trajectories); steps_per_second then counts trajectory-steps");
   set_action(s6, [] {
     if (steps <= 0) throw InputError(fmt::format("--steps must be a positive integer, got {}", steps));
     if (!(min_time_s >= 0.0)) throw InputError("--min-time must be ≥ 0");
+    if (batch_option->count() > 0 && batch <= 0) {
+      throw InputError(fmt::format("--batch must be a positive integer, got {}", batch));
+    }
     sim::HoverLqiWorkload w = sim::issue8_workload();
     w.steps = steps;
     const sim::HoverLqiSimulator simulator(w);
     using Clock = std::chrono::steady_clock;
+    if (batch > 0) {
+      // Every trajectory is the issue-8 one: each must end exactly where the single engine does.
+      const sim::HoverLqiBatchSimulator engine(sim::HoverLqiController::from_workload(w));
+      const std::vector<sim::HoverLqiTrajectory> trajectories(static_cast<size_t>(batch),
+                                                              sim::issue8_trajectory(w));
+      sim::HoverLqiBatchOptions opt;
+      opt.steps = steps;
+      sim::HoverLqiBatchResult out;
+      engine.run(trajectories, opt, out);  // warm-up, and the answer
+      const sim::LoopState single = simulator.run();
+      for (const sim::LoopState& s : out.final_state) {
+        if (s != single) throw NumericalError("a batch trajectory differs from the single-trajectory run");
+      }
+      long repeats = 0;
+      const auto t0 = Clock::now();
+      double elapsed = 0.0;
+      do {
+        engine.run(trajectories, opt, out);
+        ++repeats;
+        elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+      } while (elapsed < min_time_s);
+      const double tsps = static_cast<double>(steps) * static_cast<double>(batch) *
+                          static_cast<double>(repeats) / elapsed;
+      return Json{{"steps_per_second", tsps},
+                  {"final_state", io::vector_to_json(out.final_state.front())},
+                  {"steps", steps},
+                  {"dt_s", w.dt_s},
+                  {"batch", batch},
+                  {"repeats", repeats},
+                  {"lanes", sim::HoverLqiBatchSimulator::lanes()},
+                  {"isa", sim::HoverLqiBatchSimulator::isa()},
+                  {"block_gain", engine.uses_block_gain()},
+                  {"equal_to_single_run", true}};
+    }
     sim::LoopState final_state = simulator.run();  // first run: the answer (and a warm-up)
     long repeats = 0;
     const auto t0 = Clock::now();

@@ -6,6 +6,7 @@
 #include "quadlab/design/lqr.h"
 #include "quadlab/models/linearize.h"
 #include "quadlab/sim/fast_math.h"
+#include "quadlab/sim/hover_lqi_batch.h"
 
 namespace quadlab::sim {
 namespace {
@@ -45,13 +46,7 @@ HoverLqiSimulator::HoverLqiSimulator(const HoverLqiWorkload& workload) : workloa
   }
   if (!workload_.K.allFinite()) throw InputError("the gain K has non-finite entries");
   // Block structure: every entry outside the three channel blocks negligible.
-  LoopGain mask = LoopGain::Zero();
-  for (int j : kAlt) mask(kU1, j) = 1;
-  for (int j : kYaw) mask(kU4, j) = 1;
-  for (int j : kLateral) mask(kU2, j) = mask(kU3, j) = 1;
-  const double kmax = workload_.K.cwiseAbs().maxCoeff();
-  const double off = (workload_.K.array() * (1.0 - mask.array())).abs().maxCoeff();
-  block_gain_ = off <= 1e-12 * kmax;
+  block_gain_ = detail::has_block_structure(workload_.K);
   for (int j = 0; j < 10; ++j) {
     K_lateral_(0, j) = workload_.K(kU2, kLateral[j]);
     K_lateral_(1, j) = workload_.K(kU3, kLateral[j]);
@@ -64,6 +59,13 @@ HoverLqiSimulator::HoverLqiSimulator(const HoverLqiWorkload& workload) : workloa
 
 LoopState HoverLqiSimulator::run(const LoopState& s0, long first_step, long steps) const {
   const QuadrotorParams& P = workload_.params;
+  if (P.kinematics == Kinematics::kSmallAngle) {
+    // The restructured kernel shared with the batch engine (src/sim/hover_lqi_batch.cc).
+    return detail::hover_lqi_run_single(HoverLqiController::from_workload(workload_), block_gain_, P, s0,
+                                        first_step, steps);
+  }
+  // Full Euler kinematics: the attitude kinematics couple to the trig, so the generic stage-by-stage
+  // RK4 below (same answer as the plain reference to rounding).
   const double h = workload_.dt_s;
   const double hh = 0.5 * h;
   const double hover = P.hover_thrust_N();

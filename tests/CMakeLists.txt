@@ -40,3 +40,6 @@ set_tests_properties(install.downstream_find_package PROPERTIES LABELS install T
 
 # Report: sample report, index and the headless-Chromium check (tests/report/CMakeLists.txt).
 add_subdirectory(report)
+
+# API reference: Doxygen warnings fail the test (tests/docs/CMakeLists.txt).
+add_subdirectory(docs)

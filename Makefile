@@ -18,6 +18,25 @@ build: deps
 test: build
 	@ctest --preset $(PRESET)
 
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan": -O1, line
+# tables; a separate build in $(ASAN_DIR)), as CI runs it after `make test`. Any sanitizer report
+# fails its test (UBSan does not recover; LeakSanitizer is on). Not run under the sanitizers:
+#   report.browser.*     headless Chromium renders finished HTML pages: no quadlab code runs, and
+#                        it is the slowest part of the suite (the same tests run in `make test`);
+#   install.downstream_* builds a downstream project without -fsanitize against the installed,
+#                        instrumented archive, which cannot link (packaging is checked by `make test`).
+# The Python extension is not built with the preset (the interpreter would need libasan
+# preloaded), so python.* tests do not exist there.
+ASAN_DIR ?= build/asan
+ASAN_EXCLUDE ?= ^(report[.]browser[.]|install[.]downstream)
+.PHONY: test-asan
+test-asan: deps
+	@cmake --preset asan -B $(ASAN_DIR) >/dev/null
+	@cmake --build $(ASAN_DIR) -j2
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -j2 --timeout 900 --output-on-failure -E '$(ASAN_EXCLUDE)'
+
 run: build
 	@bash scripts/run-studies.sh $(BIN) out
 

@@ -1,0 +1,231 @@
+// Tests of the hover-6dof Monte Carlo runs and the campaign engine (montecarlo/hover_campaign.h,
+// montecarlo/campaign.h).
+#include "quadlab/montecarlo/hover_campaign.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "quadlab/core/error.h"
+
+namespace quadlab::montecarlo {
+namespace {
+
+std::string bundled_study() {
+  std::ifstream f(std::string(QUADLAB_SOURCE_DIR) + "/examples/hover-6dof/study.yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  if (p == std::string::npos) ADD_FAILURE() << "missing " << from;
+  else s.replace(p, from.size(), to);
+  return s;
+}
+
+HoverCampaign campaign(const std::string& section, const std::string& study = bundled_study()) {
+  return make_hover_campaign(io::ConfigNode::load_string(study + "\nuncertainty:\n" + section, "campaign.yaml"));
+}
+
+// A fast campaign: two short steps, no tracking.
+const char* kShort = R"(  parameters:
+    mass_kg: {dist: normal, sigma_rel: 0.05}
+    Ixx_kg_m2: {dist: uniform, rel: 0.2}
+    Kf: {dist: normal, sigma_rel: 0.03}
+    thrust_offset_N: {dist: uniform, min: -0.03, max: 0.03}
+  sensor_noise: {angle_rad: 0.001, position_m: 0.001}
+  scenarios: {steps: [phi, z], step_duration_s: 1.5, tracking: none}
+)";
+
+TEST(McHover, NominalPlantReproducesTheStudySimulator) {
+  // With the nominal plant, no noise and no saturation, the campaign's loop (controller on the
+  // measured state, nominal mixer, per-rotor forces) is the study's simulate_hover_loop up to the
+  // rounding of the U → Ω → U round trip. Tolerance 1e-9 (rad, m, m/s, rad/s) over 3 s.
+  for (const char* tau : {"0 ", "0.02 "}) {
+    const std::string study = replaced(bundled_study(), "motor_time_constant_s: 0 ", std::string("motor_time_constant_s: ") + tau);
+    const HoverCampaign c = campaign(R"(  parameters:
+    mass_kg: {dist: normal, sigma_rel: 0.05}
+  scenarios: {steps: [phi, x], step_duration_s: 3, tracking: none}
+  saturate_rotors: false
+)", study);
+    for (studies::Channel ch : {studies::Channel::kPhi, studies::Channel::kX}) {
+      const bool xy = ch == studies::Channel::kX;
+      const HoverScenarioTrace mine = simulate_hover_scenario(c, c.nominal, HoverScenario{ch}, 1, 5);
+      studies::HoverLoopConfig cfg;
+      cfg.params = c.study.vehicle;
+      cfg.gains = xy ? c.cascade_gains : c.thesis_gains;
+      cfg.plant = studies::PlantKind::kNonlinear;
+      cfg.xy_loop = xy;
+      cfg.saturate = false;
+      cfg.rotor_limits = c.study.rotor_limits;
+      cfg.motor_lag = c.study.motor_lag;
+      cfg.dt_s = c.study.dt_s;
+      const double amp = xy ? c.study.nonlinear_position_amplitude_m : c.study.nonlinear_angle_amplitude_rad;
+      studies::HoverReferences r;
+      (xy ? r.x : r.phi) = amp;
+      const studies::HoverRun ref = studies::simulate_hover_loop(cfg, [&](double) { return r; }, 3000, 5);
+      ASSERT_EQ(mine.t.size(), ref.t.size());
+      ASSERT_TRUE(mine.finite);
+      EXPECT_LT((mine.states - ref.states).cwiseAbs().maxCoeff(), 1e-9) << tau << " " << studies::to_string(ch);
+      EXPECT_GT(ref.states.cwiseAbs().maxCoeff(), 0.05);  // something happened
+    }
+  }
+}
+
+TEST(McHover, ParametersChangeThePlantNotTheController) {
+  const HoverCampaign c = campaign(kShort);
+  HoverPlant heavy = c.nominal;
+  heavy.body.mass_kg *= 1.2;
+  const HoverScenarioTrace a = simulate_hover_scenario(c, c.nominal, HoverScenario{studies::Channel::kZ}, 1, 5);
+  const HoverScenarioTrace b = simulate_hover_scenario(c, heavy, HoverScenario{studies::Channel::kZ}, 1, 5);
+  // The controller's hover feed-forward is the nominal m·g: the heavier vehicle first sinks (z
+  // grows, NED) relative to the nominal one.
+  const Eigen::Index k = 20;  // 0.1 s
+  EXPECT_GT(b.states(2, k), a.states(2, k) + 1e-4);
+  // Same seed, same noise: identical; another noise seed: different.
+  const HoverScenarioTrace a2 = simulate_hover_scenario(c, c.nominal, HoverScenario{studies::Channel::kZ}, 1, 5);
+  EXPECT_EQ((a.states - a2.states).cwiseAbs().maxCoeff(), 0.0);
+  const HoverScenarioTrace a3 = simulate_hover_scenario(c, c.nominal, HoverScenario{studies::Channel::kZ}, 2, 5);
+  EXPECT_GT((a.states - a3.states).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(McHover, LargeMotorLagIsDetectedAsUnstable) {
+  // The attitude loop has closed-loop poles near −190 rad/s; a 0.3 s rotor lag destroys it.
+  const HoverCampaign c = campaign(R"(  parameters:
+    motor_time_constant_s: {dist: uniform, min: 0.3, max: 0.4}
+  scenarios: {steps: [phi], step_duration_s: 3, tracking: none}
+)");
+  const RunRecord r = run_hover_campaign(c, 1, 0);
+  EXPECT_FALSE(r.stable);
+  const RunRecord n = nominal_hover_run(c);
+  EXPECT_TRUE(n.stable);
+  ASSERT_TRUE(n.metrics[0].has_value());
+  EXPECT_LT(*n.metrics[0], 10.0);  // overshoot of the nominal φ step [%]
+}
+
+TEST(McHover, RecordsAreIdenticalForAnyThreadCountAndShardSplit) {
+  const HoverCampaign c = campaign(kShort);
+  const auto run = [&](long i) { return run_hover_campaign(c, 7, i); };
+  const long n = 8;
+  const auto one = run_campaign(0, n, 1, run);
+  const auto two = run_campaign(0, n, 2, run);
+  const auto three = run_campaign(0, n, 3, run);
+  ASSERT_EQ(one.size(), 8u);
+  const CampaignDefinition def = hover_campaign_definition(c, "text", 7, n);
+  const std::string ref = shard_to_json(def, Shard{0, 1}, one).dump();
+  EXPECT_EQ(shard_to_json(def, Shard{0, 1}, two).dump(), ref);
+  EXPECT_EQ(shard_to_json(def, Shard{0, 1}, three).dump(), ref);
+  for (long i = 0; i < n; ++i) EXPECT_EQ(one[i].index, i);
+
+  // Shards 0..2 of 3 through their JSON files, merged in any order: the same records and summary.
+  std::vector<ShardData> shards;
+  for (long k : {2L, 0L, 1L}) {
+    const auto [b, e] = shard_runs(n, Shard{k, 3});
+    const auto rec = run_campaign(b, e, 2, run);
+    shards.push_back(shard_from_json(io::Json::parse(shard_to_json(def, Shard{k, 3}, rec).dump()), "s" + std::to_string(k)));
+  }
+  const auto [mdef, merged] = merge_shards(shards);
+  EXPECT_EQ(shard_to_json(mdef, Shard{0, 1}, merged).dump(), ref);
+  EXPECT_EQ(campaign_results(mdef, merged).dump(), campaign_results(def, one).dump());
+
+  // Different campaigns, duplicates and gaps are refused.
+  auto other = shards;
+  other[1].def.id.seed = 8;
+  try {
+    merge_shards(other);
+    ADD_FAILURE() << "merged different seeds";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("different campaigns (seed 7 vs 8)"), std::string::npos) << e.what();
+  }
+  auto dup = shards;
+  dup[0] = shards[1];
+  try {
+    merge_shards(dup);
+    ADD_FAILURE() << "merged a duplicate";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("appears twice"), std::string::npos) << e.what();
+  }
+  auto gap = shards;
+  gap.pop_back();
+  try {
+    merge_shards(gap);
+    ADD_FAILURE() << "merged with a gap";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shard 1 of 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(McHover, SummaryHasTheDistributionsAndTheWorstCase) {
+  const HoverCampaign c = campaign(kShort);
+  const long n = 6;
+  const auto rec = run_campaign(0, n, 2, [&](long i) { return run_hover_campaign(c, 3, i); });
+  const CampaignDefinition def = hover_campaign_definition(c, "text", 3, n);
+  const io::Json j = campaign_results(def, rec);
+  const auto& os = j["metrics"]["step_phi"]["overshoot_percent"];
+  EXPECT_EQ(os["count"], 6);
+  double mx = -1;
+  long at = -1;
+  for (const auto& r : rec)
+    if (*r.metrics[0] > mx) {
+      mx = *r.metrics[0];
+      at = r.index;
+    }
+  EXPECT_EQ(os["max"].get<double>(), mx);
+  EXPECT_EQ(os["max_run"].get<long>(), at);
+  EXPECT_LE(os["p5"].get<double>(), os["p50"].get<double>());
+  EXPECT_LE(os["p50"].get<double>(), os["p95"].get<double>());
+  EXPECT_EQ(j["fraction_stable"].get<double>(), 1.0);
+  // Default worst-case metric without tracking: the first step's overshoot.
+  EXPECT_EQ(j["worst_case"]["metric"], "step_phi.overshoot_percent");
+  EXPECT_EQ(j["worst_case"]["run"].get<long>(), at);
+  EXPECT_EQ(j["worst_case"]["parameters"]["mass_kg"].get<double>(), rec[at].parameters[0]);
+  EXPECT_TRUE(j["influence"]["correlation"].contains("Ixx_kg_m2"));
+  const auto figs = campaign_figures(def, rec);
+  ASSERT_EQ(figs.size(), 3u);
+  EXPECT_EQ(figs[0].first, "overshoot_histograms");
+  EXPECT_EQ(figs[0].second.subplots.size(), 2u);
+  for (const auto& f : figs) EXPECT_NO_THROW(report::validate_figure(f.second)) << f.first;
+}
+
+TEST(McHover, RunOptionsAndShards) {
+  EXPECT_THROW(validate_run_options(0, 1, {}), InputError);
+  EXPECT_THROW(validate_run_options(-5, 1, {}), InputError);
+  EXPECT_THROW(validate_run_options(10, 0, {}), InputError);
+  EXPECT_THROW(validate_run_options(3, 1, Shard{0, 4}), InputError);
+  EXPECT_NO_THROW(validate_run_options(10, 2, Shard{3, 4}));
+  EXPECT_THROW(parse_shard("4/4"), InputError);
+  EXPECT_THROW(parse_shard("1/0"), InputError);
+  EXPECT_THROW(parse_shard("-1/4"), InputError);
+  EXPECT_THROW(parse_shard("1-4"), InputError);
+  EXPECT_THROW(parse_shard("a/4"), InputError);
+  EXPECT_THROW(parse_shard("1/"), InputError);
+  EXPECT_EQ(parse_shard("3/16").index, 3);
+  EXPECT_EQ(parse_shard("3/16").count, 16);
+  // Contiguous blocks covering [0, runs) exactly once.
+  long next = 0;
+  for (long k = 0; k < 7; ++k) {
+    const auto [b, e] = shard_runs(23, Shard{k, 7});
+    EXPECT_EQ(b, next);
+    EXPECT_GE(e - b, 3);
+    EXPECT_LE(e - b, 4);
+    next = e;
+  }
+  EXPECT_EQ(next, 23);
+}
+
+TEST(McHover, StudyWithoutUncertaintyOrOfAnotherKindIsRefused) {
+  try {
+    make_hover_campaign(io::ConfigNode::load_string(bundled_study(), "study.yaml"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no uncertainty: section"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_hover_campaign(io::ConfigNode::load_string("study: rig-1dof\n", "rig.yaml")), InputError);
+}
+
+}  // namespace
+}  // namespace quadlab::montecarlo

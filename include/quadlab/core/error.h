@@ -1,13 +1,14 @@
-// Error tiers of quadlab (see docs/conventions.md, "Errors").
-//
-//  * InputError     — the user's data is wrong: malformed file, wrong shape, NaN, unknown option,
-//                     a sample time that makes no sense. The CLI exits with code 2.
-//  * NumericalError — the input is well formed but the computation cannot be done or would not be
-//                     trustworthy (uncontrollable plant, Riccati residual too large, ...).
-//                     The CLI exits with code 1.
-//
-// Messages are complete sentences that name the offending field (and the file, once the I/O layer
-// has added it with `with_context`).
+/// \file
+/// Error tiers of quadlab (see docs/conventions.md, "Errors").
+///
+///  * InputError     — the user's data is wrong: malformed file, wrong shape, NaN, unknown option,
+///                     a sample time that makes no sense. The CLI exits with code 2.
+///  * NumericalError — the input is well formed but the computation cannot be done or would not be
+///                     trustworthy (uncontrollable plant, Riccati residual too large, ...).
+///                     The CLI exits with code 1.
+///
+/// Messages are complete sentences that name the offending field (and the file, once the I/O layer
+/// has added it with `with_context`).
 #pragma once
 
 #include <stdexcept>

@@ -1,5 +1,6 @@
-// Common numeric types. Dynamic-size Eigen types for generic design code; fixed-size types live
-// beside the models that need them (models/quadrotor_6dof.h).
+/// \file
+/// Common numeric types. Dynamic-size Eigen types for generic design code; fixed-size types live
+/// beside the models that need them (models/quadrotor_6dof.h).
 #pragma once
 
 #include <Eigen/Dense>

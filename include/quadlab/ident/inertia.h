@@ -1,8 +1,11 @@
-// Moment of inertia of the rig from its geometry (thesis 000, eq. 2.29):
-//   Jx = 2/5·m·R² + 2·l²·M
-// a solid sphere (the central structure, mass m, radius R) plus two point masses M (the motors)
-// at distance l from the pivot. Thesis values m 0.352 kg, R 0.235 m, M 0.067 kg, l 0.21 m give
-// Jx = 0.01368508 kg·m².
+/// \file
+/// Moment of inertia of the rig from its geometry (thesis 000, eq. 2.29):
+/// ~~~
+///   Jx = 2/5·m·R² + 2·l²·M
+/// ~~~
+/// a solid sphere (the central structure, mass m, radius R) plus two point masses M (the motors)
+/// at distance l from the pivot. Thesis values m 0.352 kg, R 0.235 m, M 0.067 kg, l 0.21 m give
+/// Jx = 0.01368508 kg·m².
 #pragma once
 
 namespace quadlab::ident {

@@ -1,14 +1,17 @@
-// Straight-line least squares: y = slope·x + intercept, ordinary and weighted.
-//
-// Thesis 000, section 2.3, eq. 2.38: with per-point standard deviations σᵢ the weighted estimate is
-//   [ã; b̃] = [Σ1/σᵢ², Σxᵢ/σᵢ²; Σxᵢ/σᵢ², Σxᵢ²/σᵢ²]⁻¹ [Σyᵢ/σᵢ²; Σxᵢyᵢ/σᵢ²]
-// (ã the intercept, b̃ the slope) and its covariance is that same inverse (XᵀWX)⁻¹, W = diag(1/σᵢ²),
-// NOT rescaled by the residual variance: the σᵢ are taken as known (Helene 2006).
-// Without σ, ordinary least squares with the usual standard errors: cov = s²·(XᵀX)⁻¹,
-// s² = Σrᵢ²/(n − 2) — numpy.polyfit(x, y, 1, cov='unscaled') times s², scipy.stats.linregress.
-//
-// Both are computed about the (weighted) mean of x, which gives the same numbers as the normal
-// equations above without their ill-conditioning when x is far from 0 (PWM signals ≈ 1300 µs).
+/// \file
+/// Straight-line least squares: y = slope·x + intercept, ordinary and weighted.
+///
+/// Thesis 000, section 2.3, eq. 2.38: with per-point standard deviations σᵢ the weighted estimate is
+/// ~~~
+///   [ã; b̃] = [Σ1/σᵢ², Σxᵢ/σᵢ²; Σxᵢ/σᵢ², Σxᵢ²/σᵢ²]⁻¹ [Σyᵢ/σᵢ²; Σxᵢyᵢ/σᵢ²]
+/// ~~~
+/// (ã the intercept, b̃ the slope) and its covariance is that same inverse (XᵀWX)⁻¹, W = diag(1/σᵢ²),
+/// NOT rescaled by the residual variance: the σᵢ are taken as known (Helene 2006).
+/// Without σ, ordinary least squares with the usual standard errors: cov = s²·(XᵀX)⁻¹,
+/// s² = Σrᵢ²/(n − 2) — numpy.polyfit(x, y, 1, cov='unscaled') times s², scipy.stats.linregress.
+///
+/// Both are computed about the (weighted) mean of x, which gives the same numbers as the normal
+/// equations above without their ill-conditioning when x is far from 0 (PWM signals ≈ 1300 µs).
 #pragma once
 
 #include "quadlab/core/types.h"

@@ -1,9 +1,10 @@
-// Thrust-stand identification: the affine curve thrust = slope·signal + intercept of one motor
-// (thesis 000, section 4.1: 11 signal levels × 30 samples, Quadros 5 and 6, slopes k′ and k″).
-//
-// Units: the signal is a PWM pulse width in µs; thrust is converted to newtons at this edge from
-// the unit the data was recorded in (the thesis's tables are labelled N but are grams × 9.81,
-// i.e. mN). The result is always N and N/µs.
+/// \file
+/// Thrust-stand identification: the affine curve thrust = slope·signal + intercept of one motor
+/// (thesis 000, section 4.1: 11 signal levels × 30 samples, Quadros 5 and 6, slopes k′ and k″).
+///
+/// Units: the signal is a PWM pulse width in µs; thrust is converted to newtons at this edge from
+/// the unit the data was recorded in (the thesis's tables are labelled N but are grams × 9.81,
+/// i.e. mN). The result is always N and N/µs.
 #pragma once
 
 #include <optional>

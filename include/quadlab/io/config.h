@@ -1,25 +1,30 @@
-// Study files: YAML documents read with their source positions, and typed, validated getters
-// whose errors name the file, line, column and the dotted key path:
-//
-//   study.yaml:12:5: design.settling_time_s must be a positive number of seconds, got -0.3
-//
-// Used by every study (rig-1dof, hover-6dof). The loader (a study's `from_config`) walks the
-// document with these getters, converts every quantity to SI once here, and then calls
-// `check_keys` on each mapping so that a misspelt key is an error that suggests the closest known
-// key ("did you mean 'settling_time_s'?"). Duplicate keys in a mapping are errors too.
-//
-// Quantities and units (docs/conventions.md, "Study files"):
-//   * A key that holds a physical quantity ends with its unit: `settling_time_s`, `mass_kg`,
-//     `base_signal_us`, `reference_deg`. A bare number is in that unit: `settling_time_s: 0.3`.
-//   * The value may also carry its own unit, as a string `"300 ms"` or a mapping
-//     `{value: 300, unit: ms}`; the unit must have the same dimension as the key's suffix.
-//   * `quantity(key, unit)` returns the value expressed in `unit` (normally the SI unit; PWM
-//     widths are kept in µs, the unit the firmware and the thrust curves use).
-//   Known units: time s ms us min; length m cm mm; mass kg g; force N mN kN gf kgf;
-//   angle rad deg; angular rate rad_s deg_s rpm; frequency Hz; inertia kg_m2 g_cm2;
-//   torque N_m mN_m; dimensionless percent fraction. Grams-force use standard gravity
-//   9.80665 m/s². In strings, "°" and "deg" are the same, "µs" and "us", "rad/s" and "rad_s",
-//   "%" and "percent".
+/// \file
+/// Study files: YAML documents read with their source positions, and typed, validated getters
+/// whose errors name the file, line, column and the dotted key path:
+///
+/// ~~~
+///   study.yaml:12:5: design.settling_time_s must be a positive number of seconds, got -0.3
+/// ~~~
+///
+/// Used by every study (rig-1dof, hover-6dof). The loader (a study's `from_config`) walks the
+/// document with these getters, converts every quantity to SI once here, and then calls
+/// `check_keys` on each mapping so that a misspelt key is an error that suggests the closest known
+/// key ("did you mean 'settling_time_s'?"). Duplicate keys in a mapping are errors too.
+///
+/// Quantities and units (docs/conventions.md, "Study files"):
+///   * A key that holds a physical quantity ends with its unit: `settling_time_s`, `mass_kg`,
+///     `base_signal_us`, `reference_deg`. A bare number is in that unit: `settling_time_s: 0.3`.
+///   * The value may also carry its own unit, as a string `"300 ms"` or a mapping
+///     `{value: 300, unit: ms}`; the unit must have the same dimension as the key's suffix.
+///   * `quantity(key, unit)` returns the value expressed in `unit` (normally the SI unit; PWM
+///     widths are kept in µs, the unit the firmware and the thrust curves use).
+/// ~~~
+///   Known units: time s ms us min; length m cm mm; mass kg g; force N mN kN gf kgf;
+///   angle rad deg; angular rate rad_s deg_s rpm; frequency Hz; inertia kg_m2 g_cm2;
+///   torque N_m mN_m; dimensionless percent fraction. Grams-force use standard gravity
+///   9.80665 m/s². In strings, "°" and "deg" are the same, "µs" and "us", "rad/s" and "rad_s",
+///   "%" and "percent".
+/// ~~~
 #pragma once
 
 #include <limits>

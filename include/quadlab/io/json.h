@@ -1,8 +1,9 @@
-// JSON at the edges: reading files and inline arguments, matrices as arrays of rows, complex
-// numbers as [re, im], systems as {"A", "B", "C", "D", "Ts"}.
-//
-// Every reader throws InputError whose message names the field (and the file where one is known),
-// e.g. "sys.json: B has 3 rows but A has 2" or "sys.json:4:7: parse error: ...".
+/// \file
+/// JSON at the edges: reading files and inline arguments, matrices as arrays of rows, complex
+/// numbers as [re, im], systems as {"A", "B", "C", "D", "Ts"}.
+///
+/// Every reader throws InputError whose message names the field (and the file where one is known),
+/// e.g. "sys.json: B has 3 rows but A has 2" or "sys.json:4:7: parse error: ...".
 #pragma once
 
 #include <nlohmann/json.hpp>

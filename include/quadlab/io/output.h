@@ -1,5 +1,6 @@
-// Writing results: always to a temporary file in the destination directory, then renamed into
-// place, so that a failed or interrupted run never leaves a half-written file behind.
+/// \file
+/// Writing results: always to a temporary file in the destination directory, then renamed into
+/// place, so that a failed or interrupted run never leaves a half-written file behind.
 #pragma once
 
 #include <filesystem>

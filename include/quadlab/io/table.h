@@ -1,30 +1,31 @@
-// Numeric tables from delimited text files: thrust-stand data, experiment logs, serial captures.
-//
-// Accepted: a header line or none; comma, tab, semicolon or whitespace separators (detected from
-// the first data lines); CRLF line ends; a UTF-8 byte-order mark; comment lines starting with '#'
-// or '%'; blank lines. Columns are named by header name or by 1-based number ("3").
-//
-// Layout detection (when TableReadOptions::delimiter is 0) looks at the first 32 non-blank,
-// non-comment lines ("lookahead"):
-//  * Delimiter: for each candidate (tab, ';', ',', runs of blanks, in this order of preference)
-//    the field count of every lookahead line is computed; the candidate under which the most
-//    all-numeric lines share one field count of at least 2 wins. No winner: one column.
-//  * Column count: the most frequent field count among the all-numeric lookahead lines, so a
-//    capture whose first line was cut at the start still gets the right width.
-//  * Header: the first lookahead line that has a non-numeric field, is printable UTF-8 and has
-//    that column count, if no numeric line comes before it. A non-numeric line of another width
-//    before the data (a boot message of the firmware, garbage after a reset) is a bad line.
-// The 1-DOF rig's firmware log (SPEC.md: time s, r, PWM_4, PWM_2, gyro rate, angle;
-// tab-separated, no header, CRLF from Serial.println) loads as is.
-//
-// Numbers are parsed with std::from_chars (a leading '+' and surrounding blanks or double quotes
-// are accepted); decimal commas, thousands separators and quoted fields containing the delimiter
-// are not. Every cell must be a finite double: NaN, Inf and values
-// beyond ±1.8e308 are rejected (values that underflow become 0 or subnormal, as strtod).
-//
-// Bad data lines (a non-numeric or non-finite cell, a wrong number of fields, a line longer than
-// TableReadOptions::max_line_bytes) are an InputError "FILE:LINE: ..." unless skip_bad_lines, in
-// which case they are skipped, counted, and summarised in one warning naming the first one.
+/// \file
+/// Numeric tables from delimited text files: thrust-stand data, experiment logs, serial captures.
+///
+/// Accepted: a header line or none; comma, tab, semicolon or whitespace separators (detected from
+/// the first data lines); CRLF line ends; a UTF-8 byte-order mark; comment lines starting with '#'
+/// or '%'; blank lines. Columns are named by header name or by 1-based number ("3").
+///
+/// Layout detection (when TableReadOptions::delimiter is 0) looks at the first 32 non-blank,
+/// non-comment lines ("lookahead"):
+///  * Delimiter: for each candidate (tab, ';', ',', runs of blanks, in this order of preference)
+///    the field count of every lookahead line is computed; the candidate under which the most
+///    all-numeric lines share one field count of at least 2 wins. No winner: one column.
+///  * Column count: the most frequent field count among the all-numeric lookahead lines, so a
+///    capture whose first line was cut at the start still gets the right width.
+///  * Header: the first lookahead line that has a non-numeric field, is printable UTF-8 and has
+///    that column count, if no numeric line comes before it. A non-numeric line of another width
+///    before the data (a boot message of the firmware, garbage after a reset) is a bad line.
+/// The 1-DOF rig's firmware log (SPEC.md: time s, r, PWM_4, PWM_2, gyro rate, angle;
+/// tab-separated, no header, CRLF from Serial.println) loads as is.
+///
+/// Numbers are parsed with std::from_chars (a leading '+' and surrounding blanks or double quotes
+/// are accepted); decimal commas, thousands separators and quoted fields containing the delimiter
+/// are not. Every cell must be a finite double: NaN, Inf and values
+/// beyond ±1.8e308 are rejected (values that underflow become 0 or subnormal, as strtod).
+///
+/// Bad data lines (a non-numeric or non-finite cell, a wrong number of fields, a line longer than
+/// TableReadOptions::max_line_bytes) are an InputError "FILE:LINE: ..." unless skip_bad_lines, in
+/// which case they are skipped, counted, and summarised in one warning naming the first one.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,6 @@
-// Structural analysis of a state-space system: poles, DC gain, controllability/observability
-// matrices with their numerical rank, and the closed loop of a state-feedback law.
+/// \file
+/// Structural analysis of a state-space system: poles, DC gain, controllability/observability
+/// matrices with their numerical rank, and the closed loop of a state-feedback law.
 #pragma once
 
 #include "quadlab/core/types.h"

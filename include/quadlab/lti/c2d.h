@@ -1,15 +1,16 @@
-// Matrix exponential and continuous-to-discrete conversion (c2d) of state-space systems.
-//
-// All three methods return a discrete system with sample time Ts whose transfer function matches
-// MATLAB/Octave's c2d for the same method. The realisation is:
-//   * ZOH:    Ad = e^{AT}, Bd = ∫₀ᵀ e^{Aτ}dτ·B, Cd = C, Dd = D  (identical to MATLAB/Octave/scipy)
-//   * FOH:    scipy's cont2discrete(method='foh') realisation (= MATLAB's 'foh' transfer function)
-//   * Tustin: scipy's realisation (thesis 000, eq. 4.5)
-//               Ad = (I − AT/2)⁻¹(I + AT/2),   Bd = (I − AT/2)⁻¹B·T,
-//               Cd = C(I − AT/2)⁻¹,            Dd = D + C(I − AT/2)⁻¹B·T/2.
-//             MATLAB and Octave return another realisation of the SAME transfer function
-//             (B and C scaled by √T); compare transfer-function invariants (poles, Markov
-//             parameters, DC gain, responses), not Bd/Cd, against them.
+/// \file
+/// Matrix exponential and continuous-to-discrete conversion (c2d) of state-space systems.
+///
+/// All three methods return a discrete system with sample time Ts whose transfer function matches
+/// MATLAB/Octave's c2d for the same method. The realisation is:
+///   * ZOH:    Ad = e^{AT}, Bd = ∫₀ᵀ e^{Aτ}dτ·B, Cd = C, Dd = D  (identical to MATLAB/Octave/scipy)
+///   * FOH:    scipy's cont2discrete(method='foh') realisation (= MATLAB's 'foh' transfer function)
+///   * Tustin: scipy's realisation (thesis 000, eq. 4.5)
+///               Ad = (I − AT/2)⁻¹(I + AT/2),   Bd = (I − AT/2)⁻¹B·T,
+///               Cd = C(I − AT/2)⁻¹,            Dd = D + C(I − AT/2)⁻¹B·T/2.
+///             MATLAB and Octave return another realisation of the SAME transfer function
+///             (B and C scaled by √T); compare transfer-function invariants (poles, Markov
+///             parameters, DC gain, responses), not Bd/Cd, against them.
 #pragma once
 
 #include <string>

@@ -1,4 +1,5 @@
-// Goodness of fit between a measured output y and a modelled output ŷ (same samples).
+/// \file
+/// Goodness of fit between a measured output y and a modelled output ŷ (same samples).
 #pragma once
 
 #include <optional>

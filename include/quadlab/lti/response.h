@@ -1,10 +1,11 @@
-// Time responses of state-space systems: step, impulse, initial condition and lsim.
-//
-// Continuous systems are simulated by exact discretization on the time grid (the input held
-// between samples by a zero- or first-order hold, as MATLAB's lsim), not by an ODE solver: with a
-// uniform step h, x[k+1] = e^{Ah} x[k] + Γ(u[k], u[k+1]) is exact for the held input. Nonuniform
-// grids are discretized once per distinct step. Discrete systems are simulated by their
-// recursion; their time grid must be t0 + k·Ts.
+/// \file
+/// Time responses of state-space systems: step, impulse, initial condition and lsim.
+///
+/// Continuous systems are simulated by exact discretization on the time grid (the input held
+/// between samples by a zero- or first-order hold, as MATLAB's lsim), not by an ODE solver: with a
+/// uniform step h, x[k+1] = e^{Ah} x[k] + Γ(u[k], u[k+1]) is exact for the held input. Nonuniform
+/// grids are discretized once per distinct step. Discrete systems are simulated by their
+/// recursion; their time grid must be t0 + k·Ts.
 #pragma once
 
 #include "quadlab/core/types.h"

@@ -1,11 +1,14 @@
-// Linear time-invariant system in state-space form.
-//
-//   continuous (Ts == 0):  ẋ = A x + B u,      y = C x + D u
-//   discrete   (Ts  > 0):  x[k+1] = A x[k] + B u[k],  y[k] = C x[k] + D u[k],  t = k·Ts
-//
-// Sizes: A nx×nx, B nx×nu, C ny×nx, D ny×nu. nx may be 0 (a static gain D).
-// The constructor checks the shapes and that every entry is finite, and throws InputError with a
-// message naming the matrix ("B has 3 rows but A has 2").
+/// \file
+/// Linear time-invariant system in state-space form.
+///
+/// ~~~
+///   continuous (Ts == 0):  ẋ = A x + B u,      y = C x + D u
+///   discrete   (Ts  > 0):  x[k+1] = A x[k] + B u[k],  y[k] = C x[k] + D u[k],  t = k·Ts
+/// ~~~
+///
+/// Sizes: A nx×nx, B nx×nu, C ny×nx, D ny×nu. nx may be 0 (a static gain D).
+/// The constructor checks the shapes and that every entry is finite, and throws InputError with a
+/// message naming the matrix ("B has 3 rows but A has 2").
 #pragma once
 
 #include "quadlab/core/types.h"

@@ -1,26 +1,29 @@
-// Step-response metrics with MATLAB's stepinfo definitions (SPEC.md, "Step-metric definitions"),
-// on a system or on sampled data such as a logged experiment.
-//
-// With y0 the value before the step, yf the final value, Δ = yf − y0 (the step) and s = sign(Δ),
-// every level is a fraction f of the way from y0 to yf, L(f) = y0 + f·Δ, and "reaches" means
-// s·(y − L) ≥ 0 for the first time (interpolated between samples):
-//   RiseTime        t(reaches L(hi)) − t(reaches L(lo)), limits [lo, hi] = [0.1, 0.9] by default
-//   RiseTime0to100  t(reaches L(1) = yf)                          (used by thesis 001, Table 4.2)
-//   DelayTime       t(reaches L(0.5))                             (thesis 001)
-//   SettlingTime    last time |y − yf| leaves the band ST·|Δ| (ST = 0.02 by default),
-//                   interpolated; 0 if the response never leaves it. The band is relative to the
-//                   step size |Δ|, which for y0 = 0 is MATLAB's |yf|.
-//   SettlingMin/Max min / max of y once it has risen (t ≥ t(reaches L(hi))); for a system, an
-//                   extreme still being approached at the end of the horizon is its limit yf
-//   Overshoot       100·max(0, max s·(y − yf)) / |Δ|   [%]
-//   Undershoot      100·max(0, max −s·(y − y0)) / |Δ|  [%]  (initial motion the wrong way)
-//   Peak, PeakTime  max |y − y0| and the time it occurs; for a system whose |y − y0| approaches
-//                   |Δ| from below, Peak = |Δ| and PeakTime is null (t → ∞)
-// Times are measured from the step. A metric that does not exist (the response never reaches a
-// level, never settles, does not converge) is std::nullopt and `notes` says why — never a crash
-// and never a made-up number. These are the failure classes of python-control issues #337
-// (negative steps), #554 (feedthrough: y(0+) ≠ y0), #564 (integrating systems) and #591 (peak of
-// an asymptotic response depends on the time vector).
+/// \file
+/// Step-response metrics with MATLAB's stepinfo definitions (SPEC.md, "Step-metric definitions"),
+/// on a system or on sampled data such as a logged experiment.
+///
+/// With y0 the value before the step, yf the final value, Δ = yf − y0 (the step) and s = sign(Δ),
+/// every level is a fraction f of the way from y0 to yf, L(f) = y0 + f·Δ, and "reaches" means
+/// s·(y − L) ≥ 0 for the first time (interpolated between samples):
+/// ~~~
+///   RiseTime        t(reaches L(hi)) − t(reaches L(lo)), limits [lo, hi] = [0.1, 0.9] by default
+///   RiseTime0to100  t(reaches L(1) = yf)                          (used by thesis 001, Table 4.2)
+///   DelayTime       t(reaches L(0.5))                             (thesis 001)
+///   SettlingTime    last time |y − yf| leaves the band ST·|Δ| (ST = 0.02 by default),
+///                   interpolated; 0 if the response never leaves it. The band is relative to the
+///                   step size |Δ|, which for y0 = 0 is MATLAB's |yf|.
+///   SettlingMin/Max min / max of y once it has risen (t ≥ t(reaches L(hi))); for a system, an
+///                   extreme still being approached at the end of the horizon is its limit yf
+///   Overshoot       100·max(0, max s·(y − yf)) / |Δ|   [%]
+///   Undershoot      100·max(0, max −s·(y − y0)) / |Δ|  [%]  (initial motion the wrong way)
+///   Peak, PeakTime  max |y − y0| and the time it occurs; for a system whose |y − y0| approaches
+///                   |Δ| from below, Peak = |Δ| and PeakTime is null (t → ∞)
+/// ~~~
+/// Times are measured from the step. A metric that does not exist (the response never reaches a
+/// level, never settles, does not converge) is std::nullopt and `notes` says why — never a crash
+/// and never a made-up number. These are the failure classes of python-control issues #337
+/// (negative steps), #554 (feedthrough: y(0+) ≠ y0), #564 (integrating systems) and #591 (peak of
+/// an asymptotic response depends on the time vector).
 #pragma once
 
 #include <limits>

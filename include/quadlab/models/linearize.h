@@ -1,10 +1,11 @@
-// Linearization of the 6-DOF quadrotor (models/quadrotor_6dof.h) at a trim point, by forward-mode
-// automatic differentiation (Eigen's AutoDiffScalar over the 16 = 12 states + 4 inputs): the
-// Jacobians are exact to rounding, with no step size to choose.
-//
-// At hover (x̄ = 0 apart from the position, Ū = [m g 0 0 0], eq. 3.9–3.10) the
-// result is eq. 3.16: ẋ = vx, …, v̇x = −g θ, v̇y = g φ, v̇z = −U1/m, φ̇ = p, …,
-// ṗ = (−Jr Ω q + U2)/Ixx, q̇ = (Jr Ω p + U3)/Iyy, ṙ = U4/Izz.
+/// \file
+/// Linearization of the 6-DOF quadrotor (models/quadrotor_6dof.h) at a trim point, by forward-mode
+/// automatic differentiation (Eigen's AutoDiffScalar over the 16 = 12 states + 4 inputs): the
+/// Jacobians are exact to rounding, with no step size to choose.
+///
+/// At hover (x̄ = 0 apart from the position, Ū = [m g 0 0 0], eq. 3.9–3.10) the
+/// result is eq. 3.16: ẋ = vx, …, v̇x = −g θ, v̇y = g φ, v̇z = −U1/m, φ̇ = p, …,
+/// ṗ = (−Jr Ω q + U2)/Ixx, q̇ = (Jr Ω p + U3)/Iyy, ṙ = U4/Izz.
 #pragma once
 
 #include <string>

@@ -1,14 +1,17 @@
-// The rotor mixer of thesis 001 (eq. 3.3): rotor speeds Ω1..Ω4 → U1..U4, and its inverse, the
-// control allocation U → Ω with rotor-speed saturation.
-//
-// Rotor numbering (docs/conventions.md): rotor 1 on +x_B (front), 2 on +y_B (right), 3 on −x_B
-// (rear), 4 on −y_B (left), each at distance l from the centre of mass. Rotors 1 and 3 produce a
-// positive reaction moment about z_B (down), 2 and 4 a negative one.
-//
-//   U1 = Kf (Ω1² + Ω2² + Ω3² + Ω4²)        total thrust [N]
-//   U2 = Kf l (Ω4² − Ω2²)                  roll moment L [N·m]   (eq. 2.31)
-//   U3 = Kf l (Ω1² − Ω3²)                  pitch moment M [N·m]  (eq. 2.32)
-//   U4 = Km (Ω1² − Ω2² + Ω3² − Ω4²)        yaw moment N [N·m]    (eq. 2.30)
+/// \file
+/// The rotor mixer of thesis 001 (eq. 3.3): rotor speeds Ω1..Ω4 → U1..U4, and its inverse, the
+/// control allocation U → Ω with rotor-speed saturation.
+///
+/// Rotor numbering (docs/conventions.md): rotor 1 on +x_B (front), 2 on +y_B (right), 3 on −x_B
+/// (rear), 4 on −y_B (left), each at distance l from the centre of mass. Rotors 1 and 3 produce a
+/// positive reaction moment about z_B (down), 2 and 4 a negative one.
+///
+/// ~~~
+///   U1 = Kf (Ω1² + Ω2² + Ω3² + Ω4²)        total thrust [N]
+///   U2 = Kf l (Ω4² − Ω2²)                  roll moment L [N·m]   (eq. 2.31)
+///   U3 = Kf l (Ω1² − Ω3²)                  pitch moment M [N·m]  (eq. 2.32)
+///   U4 = Km (Ω1² − Ω2² + Ω3² − Ω4²)        yaw moment N [N·m]    (eq. 2.30)
+/// ~~~
 #pragma once
 
 #include <Eigen/Core>

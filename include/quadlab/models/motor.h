@@ -1,6 +1,9 @@
-// Optional first-order motor lag between the commanded and the actual rotor speed:
-//   Ω̇_i = (Ω_cmd,i − Ω_i) / τ          τ = time constant [s]
-// The thesis assumes instantaneous rotors (τ = 0); the simulators accept τ > 0 to show its effect.
+/// \file
+/// Optional first-order motor lag between the commanded and the actual rotor speed:
+/// ~~~
+///   Ω̇_i = (Ω_cmd,i − Ω_i) / τ          τ = time constant [s]
+/// ~~~
+/// The thesis assumes instantaneous rotors (τ = 0); the simulators accept τ > 0 to show its effect.
 #pragma once
 
 #include <string>

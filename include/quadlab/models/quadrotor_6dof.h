@@ -1,32 +1,35 @@
-// The nonlinear 6-DOF quadrotor model of thesis 001 (eq. 2.33, z down / NED), templated on the
-// scalar type so that the same code is evaluated in double for simulation and in a dual-number
-// type for exact linearization (models/linearize.h).
-//
-// Frames and signs (docs/conventions.md, "6-DOF quadrotor"):
-//   * world frame W: x north, y east, z down; gravity +g along z_W.
-//   * body frame B: x forward (rotor 1), y right (rotor 2), z down; total thrust T = U1 acts
-//     along −z_B.
-//   * attitude: ZYX Euler angles (ψ yaw, θ pitch, φ roll), R_WB = Rz(ψ)·Ry(θ)·Rx(φ).
-//   * body rates p, q, r about x_B, y_B, z_B.
-//
-// State (eq. 3.1), 12 entries:  x y z vx vy vz φ θ ψ p q r   [m, m/s, rad, rad/s]
-// Input (eq. 3.2), 4 entries:   U1 = T [N], U2 = L, U3 = M, U4 = N [N·m]
-//
-//   ẍ = −(cφ sθ cψ + sφ sψ)·U1/m          (eq. 2.33 prints z̈ for ẍ; this is ẍ)
-//   ÿ = −(cφ sθ sψ − sφ cψ)·U1/m
-//   z̈ = g − cφ cθ·U1/m
-//   ṗ = (−q r (Izz − Iyy) − q Jr Ω + U2)/Ixx
-//   q̇ = (−p r (Ixx − Izz) + p Jr Ω + U3)/Iyy
-//   ṙ = (−p q (Iyy − Ixx) + U4)/Izz
-//
-// Euler-angle kinematics (Options::kinematics):
-//   * kSmallAngle (the thesis, section 2.6): φ̇ = p, θ̇ = q, ψ̇ = r.
-//   * kFullEuler (eq. 2.17 with the cos φ / cos θ of its last row corrected, cf. eq. 2.16):
-//       φ̇ = p + (q sφ + r cφ) tθ,  θ̇ = q cφ − r sφ,  ψ̇ = (q sφ + r cφ)/cθ.
-//     Singular at θ = ±90° (gimbal lock); the caller keeps |θ| away from it.
-//
-// The gyroscopic term uses the rotor's angular momentum Jr·Ω about z_B (eq. 2.12) with the
-// constant nominal rotor speed Ω of Table 4.1 (`gyro_rotor_speed_rad_s`), as the thesis does.
+/// \file
+/// The nonlinear 6-DOF quadrotor model of thesis 001 (eq. 2.33, z down / NED), templated on the
+/// scalar type so that the same code is evaluated in double for simulation and in a dual-number
+/// type for exact linearization (models/linearize.h).
+///
+/// Frames and signs (docs/conventions.md, "6-DOF quadrotor"):
+///   * world frame W: x north, y east, z down; gravity +g along z_W.
+///   * body frame B: x forward (rotor 1), y right (rotor 2), z down; total thrust T = U1 acts
+///     along −z_B.
+///   * attitude: ZYX Euler angles (ψ yaw, θ pitch, φ roll), R_WB = Rz(ψ)·Ry(θ)·Rx(φ).
+///   * body rates p, q, r about x_B, y_B, z_B.
+///
+/// State (eq. 3.1), 12 entries:  x y z vx vy vz φ θ ψ p q r   [m, m/s, rad, rad/s]
+/// Input (eq. 3.2), 4 entries:   U1 = T [N], U2 = L, U3 = M, U4 = N [N·m]
+///
+/// ~~~
+///   ẍ = −(cφ sθ cψ + sφ sψ)·U1/m          (eq. 2.33 prints z̈ for ẍ; this is ẍ)
+///   ÿ = −(cφ sθ sψ − sφ cψ)·U1/m
+///   z̈ = g − cφ cθ·U1/m
+///   ṗ = (−q r (Izz − Iyy) − q Jr Ω + U2)/Ixx
+///   q̇ = (−p r (Ixx − Izz) + p Jr Ω + U3)/Iyy
+///   ṙ = (−p q (Iyy − Ixx) + U4)/Izz
+/// ~~~
+///
+/// Euler-angle kinematics (Options::kinematics):
+///   * kSmallAngle (the thesis, section 2.6): φ̇ = p, θ̇ = q, ψ̇ = r.
+///   * kFullEuler (eq. 2.17 with the cos φ / cos θ of its last row corrected, cf. eq. 2.16):
+///       φ̇ = p + (q sφ + r cφ) tθ,  θ̇ = q cφ − r sφ,  ψ̇ = (q sφ + r cφ)/cθ.
+///     Singular at θ = ±90° (gimbal lock); the caller keeps |θ| away from it.
+///
+/// The gyroscopic term uses the rotor's angular momentum Jr·Ω about z_B (eq. 2.12) with the
+/// constant nominal rotor speed Ω of Table 4.1 (`gyro_rotor_speed_rad_s`), as the thesis does.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,6 +38,8 @@
 #include <string>
 
 #if defined(__GNUC__)
+/// `inline` that GCC and Clang must honour (always_inline): used on the model's derivative, the
+/// innermost call of every simulator stage. Plain `inline` with other compilers.
 #define QUADLAB_ALWAYS_INLINE __attribute__((always_inline)) inline
 #else
 #define QUADLAB_ALWAYS_INLINE inline

@@ -1,23 +1,30 @@
-// The 1-DOF quadrotor rig of thesis 000: a bar on a pivot at its centre of mass, motor 4 and
-// motor 2 at distance l on either side, roll angle φ measured by an MPU6050.
-//
-//   Jx·φ̈ = l·(F4 − F2) − c·φ̇ + τ_d           (eq. 2.22 + 2.35, plus pivot friction c, disturbance τ_d)
-//   Fi = kᵢ·δᵢ + aᵢ                           (affine thrust curve, section 4.1, δ in µs of PWM)
-//
-// Linearized with thrust deviations Fi − Fi(base) = kᵢ·(δᵢ − base) this is eq. 3.8:
-//   ẋ = [0 1; 0 0]x + [0 0; l·k′/Jx, −l·k″/Jx]·[δ4; δ2],  y = [1 0]x.
-//
-// Units (the heart of SPEC.md's note on the thesis): the thesis's thrust tables are mN labelled
-// N, so its k′ = 4.0266 is mN/µs and its B = 61.79 is, physically, mN·m/(kg·m²) per µs =
-// 1e-3 rad/s² per µs. The thesis then reads its states as degrees. The variants below make each
-// reading explicit:
-//   kAsPublished      B = l·k[mN/µs]/Jx, states [deg, deg/s]  → 61.78827, −71.70997
-//   kPhysical         B = l·k[N/µs]/Jx,  states [rad, rad/s]  → 0.06178827, −0.07170997
-//   kPhysicalDegrees  the physical plant with states in [deg, deg/s] (what the firmware's law,
-//                     which works in degrees, actually faces): B = (180/π)·l·k[N/µs]/Jx
-//                     → 3.540207, −4.108680, i.e. 17.453 times smaller than as published
-//   kAppendixA        Appendix A's script, B = [0 0; 1·K1/Jx, −1·K2/Jx] (l dropped; k in mN/µs):
-//                     294.23, −341.48 — does not reproduce the thesis (shown for the record)
+/// \file
+/// The 1-DOF quadrotor rig of thesis 000: a bar on a pivot at its centre of mass, motor 4 and
+/// motor 2 at distance l on either side, roll angle φ measured by an MPU6050.
+///
+/// ~~~
+///   Jx·φ̈ = l·(F4 − F2) − c·φ̇ + τ_d           (eq. 2.22 + 2.35, plus pivot friction c, disturbance τ_d)
+///   Fi = kᵢ·δᵢ + aᵢ                           (affine thrust curve, section 4.1, δ in µs of PWM)
+/// ~~~
+///
+/// Linearized with thrust deviations Fi − Fi(base) = kᵢ·(δᵢ − base) this is eq. 3.8:
+/// ~~~
+///   ẋ = [0 1; 0 0]x + [0 0; l·k′/Jx, −l·k″/Jx]·[δ4; δ2],  y = [1 0]x.
+/// ~~~
+///
+/// Units (the heart of SPEC.md's note on the thesis): the thesis's thrust tables are mN labelled
+/// N, so its k′ = 4.0266 is mN/µs and its B = 61.79 is, physically, mN·m/(kg·m²) per µs =
+/// 1e-3 rad/s² per µs. The thesis then reads its states as degrees. The variants below make each
+/// reading explicit:
+/// ~~~
+///   kAsPublished      B = l·k[mN/µs]/Jx, states [deg, deg/s]  → 61.78827, −71.70997
+///   kPhysical         B = l·k[N/µs]/Jx,  states [rad, rad/s]  → 0.06178827, −0.07170997
+///   kPhysicalDegrees  the physical plant with states in [deg, deg/s] (what the firmware's law,
+///                     which works in degrees, actually faces): B = (180/π)·l·k[N/µs]/Jx
+///                     → 3.540207, −4.108680, i.e. 17.453 times smaller than as published
+///   kAppendixA        Appendix A's script, B = [0 0; 1·K1/Jx, −1·K2/Jx] (l dropped; k in mN/µs):
+///                     294.23, −341.48 — does not reproduce the thesis (shown for the record)
+/// ~~~
 #pragma once
 
 #include <Eigen/Core>

@@ -1,18 +1,21 @@
-// Declarative figures rendered by gnuplot to SVG and PNG, with the plotted data written beside
-// each figure as CSV (see docs/report.md).
-//
-// A Figure is plain data: a title and a grid of subplots, each with labelled axes (units in the
-// label text, e.g. "t [s]") and one or more series. `render_figure` validates it, writes a gnuplot
-// script and a data file into a private temporary directory, runs gnuplot with a timeout (no
-// pipes, stdin from /dev/null), and moves the results into place with io::write_file_atomic:
-//
-//     <stem>.svg   fixed-size SVG, enhanced text, white background
-//     <stem>.png   the same figure through gnuplot's pngcairo terminal
-//     <stem>.csv   every plotted point: subplot,series,x,y[,z]
-//
-// Look: MATLAB-like defaults — a title, grid, labelled axes, a legend that does not cover data
-// (below the axes unless asked otherwise), x range tight to the data, y range padded by 5 % (a
-// constant series gets a symmetric pad instead of a flat autoscaled line), a fixed colour cycle.
+/// \file
+/// Declarative figures rendered by gnuplot to SVG and PNG, with the plotted data written beside
+/// each figure as CSV (see docs/report.md).
+///
+/// A Figure is plain data: a title and a grid of subplots, each with labelled axes (units in the
+/// label text, e.g. "t [s]") and one or more series. `render_figure` validates it, writes a gnuplot
+/// script and a data file into a private temporary directory, runs gnuplot with a timeout (no
+/// pipes, stdin from /dev/null), and moves the results into place with io::write_file_atomic:
+///
+/// ~~~
+///     <stem>.svg   fixed-size SVG, enhanced text, white background
+///     <stem>.png   the same figure through gnuplot's pngcairo terminal
+///     <stem>.csv   every plotted point: subplot,series,x,y[,z]
+/// ~~~
+///
+/// Look: MATLAB-like defaults — a title, grid, labelled axes, a legend that does not cover data
+/// (below the axes unless asked otherwise), x range tight to the data, y range padded by 5 % (a
+/// constant series gets a symmetric pad instead of a flat autoscaled line), a fixed colour cycle.
 #pragma once
 
 #include <filesystem>

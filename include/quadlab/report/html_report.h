@@ -1,8 +1,9 @@
-// One self-contained HTML report per study (DIR/report.html) and the index of several
-// (DIR/index.html). A report is built from blocks in order — headings, paragraphs, result tables
-// with the thesis value beside ours, generic tables, figures, code — plus a warnings box and the
-// run information (study file echoed, versions, date, seed). Figures are embedded as inline SVG;
-// the page needs no network, no script and no external font. All text is HTML-escaped.
+/// \file
+/// One self-contained HTML report per study (DIR/report.html) and the index of several
+/// (DIR/index.html). A report is built from blocks in order — headings, paragraphs, result tables
+/// with the thesis value beside ours, generic tables, figures, code — plus a warnings box and the
+/// run information (study file echoed, versions, date, seed). Figures are embedded as inline SVG;
+/// the page needs no network, no script and no external font. All text is HTML-escaped.
 #pragma once
 
 #include <cstdint>

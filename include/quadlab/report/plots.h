@@ -1,7 +1,8 @@
-// Builders for the figure kinds the studies need, on top of report/figure.h: time responses,
-// pole–zero maps, step responses with their metric markers, 3-D trajectories with references, and
-// grouped bar comparisons. They only assemble Figure/Subplot values (render with render_figure);
-// every builder validates its input and throws InputError naming the offending argument.
+/// \file
+/// Builders for the figure kinds the studies need, on top of report/figure.h: time responses,
+/// pole–zero maps, step responses with their metric markers, 3-D trajectories with references, and
+/// grouped bar comparisons. They only assemble Figure/Subplot values (render with render_figure);
+/// every builder validates its input and throws InputError naming the offending argument.
 #pragma once
 
 #include <optional>

@@ -1,14 +1,17 @@
-// A progress indicator for long runs (simulations that take more than a moment of wall time):
-// one self-overwriting line on standard error when it is a terminal, nothing otherwise, so that
-// logs, pipes and CI output stay clean.
-//
-//     report::Progress progress("simulating helix", t_end_s);
-//     for (...) { ...; progress.update(t_s); }
-//     progress.finish();   // also done by the destructor
-//
-// The line reads "simulating helix [##########··········]  50 %  1.2 s, about 1.2 s left" and
-// is redrawn at most every `min_interval_s`; it first appears only after `show_after_s`, so short
-// runs print nothing even on a terminal.
+/// \file
+/// A progress indicator for long runs (simulations that take more than a moment of wall time):
+/// one self-overwriting line on standard error when it is a terminal, nothing otherwise, so that
+/// logs, pipes and CI output stay clean.
+///
+/// ~~~
+///     report::Progress progress("simulating helix", t_end_s);
+///     for (...) { ...; progress.update(t_s); }
+///     progress.finish();   // also done by the destructor
+/// ~~~
+///
+/// The line reads "simulating helix [##########··········]  50 %  1.2 s, about 1.2 s left" and
+/// is redrawn at most every `min_interval_s`; it first appears only after `show_after_s`, so short
+/// runs print nothing even on a terminal.
 #pragma once
 
 #include <chrono>

@@ -133,6 +133,7 @@ void on_d9(avr_irq_t*, uint32_t value, void* param) {
   if (level) {
     if (!b.released) {
       b.released = true;
+      b.x = b.plant->rest_state(b.u);
       b.t0_cycle = b.avr->cycle;
       b.plant_t = 0.0;
       b.have_snapshot = false;

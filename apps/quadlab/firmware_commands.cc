@@ -8,7 +8,9 @@
 #include "quadlab/core/error.h"
 #include "quadlab/firmware/generator.h"
 #include "quadlab/firmware/inputs.h"
+#include "quadlab/io/config.h"
 #include "quadlab/io/output.h"
+#include "quadlab/studies/rig_1dof.h"
 #ifdef QUADLAB_HAVE_PIL
 #include "pil_report.h"
 #include "simavr_pil.h"
@@ -16,6 +18,69 @@
 
 namespace quadlab::cli {
 namespace {
+
+// The design file: a rig study (its design is computed by the study and handed to the firmware
+// module as a RigStudyDesign — the firmware does not depend on the studies) or a plain firmware
+// design file. `law` and `plant` ("" = default) select the study's law and the PIL/SIL plant.
+struct LoadedInputs {
+  firmware::FirmwareInputs in;
+  std::string law = "design file";
+  std::string plant;
+};
+
+LoadedInputs load_inputs(const std::string& path, const std::string& law, const std::string& plant) {
+  const io::ConfigNode root = io::ConfigNode::load_file(path);
+  LoadedInputs r;
+  if (!root.has("study")) {
+    if (!law.empty() || !plant.empty()) {
+      throw InputError(path + ": --law and --plant apply to a rig study file only; a design file "
+                              "has its own gains and linear plant");
+    }
+    r.in = firmware::load_inputs(path);
+    r.plant = r.in.plant->description();
+    return r;
+  }
+  const std::string kind = root.string("study");
+  if (kind != "rig-1dof") {
+    root.at("study").fail(fmt::format("the firmware is for the rig-1dof study, not '{}'", kind));
+  }
+  const firmware::RigStudyLaw law_kind =
+      law.empty() || law == "pole_placement" ? firmware::RigStudyLaw::kPolePlacement
+      : law == "pole_placement_physical"     ? firmware::RigStudyLaw::kPolePlacementPhysical
+                                             : firmware::RigStudyLaw::kLqi;
+  const firmware::RigStudyPlant plant_kind = plant == "linear"
+                                                 ? firmware::RigStudyPlant::kLinearAsPublished
+                                                 : firmware::RigStudyPlant::kNonlinear;
+  const studies::Rig1DofStudy study = studies::load_rig_1dof(root);
+  const studies::StudyOutput out = studies::run_rig_1dof_study(study);
+  firmware::RigStudyDesign d;
+  r.law = law.empty() ? "pole_placement" : law;
+  d.origin = fmt::format("{} (rig-1dof study, law {})", path, r.law);
+  d.sample_time_s = study.controller_sample_time_s;
+  d.base_signal_us = study.base_signal_us;
+  d.min_signal_us = study.min_signal_us;
+  d.max_signal_us = study.max_signal_us;
+  d.rig.arm_length_m = study.arm_length_m;
+  d.plant_options = study.plant;  // with the study's effect switches, as its simulations use them
+  d.plant_options.affine_thrust = study.effects.affine_thrust;
+  d.plant_options.motor_lag = study.effects.motor_lag;
+  d.plant_options.friction = study.effects.friction;
+  firmware::take_from_rig_results(out.results, law_kind, d);
+  r.in = firmware::inputs_from_rig_study(d, plant_kind);
+  r.plant = r.in.plant->description();
+  return r;
+}
+
+void add_study_options(CLI::App* cmd, std::string& law, std::string& plant) {
+  cmd->add_option("--law", law,
+                  "For a rig study: the law to run (pole_placement = the study's design, default; "
+                  "pole_placement_physical; lqi)")
+      ->check(CLI::IsMember({"pole_placement", "pole_placement_physical", "lqi"}));
+  cmd->add_option("--plant", plant,
+                  "For a rig study: the plant of the SIL/PIL loop (nonlinear = the study's rig "
+                  "model, default; linear = eq. 3.8 as published)")
+      ->check(CLI::IsMember({"nonlinear", "linear"}));
+}
 
 Json timing_json(const firmware::FirmwareDesign& d) {
   const auto plan = firmware::plan_timing(d);
@@ -40,20 +105,23 @@ std::string response_table(const firmware::LoopResponse& pil, const firmware::Lo
 #endif
 
 void register_firmware(CLI::App& app, GlobalOptions&) {
-  static std::string design_file, out_dir;
+  static std::string design_file, out_dir, fw_law, fw_plant;
   auto* fw = app.add_subcommand(
       "firmware", "Generate the rig's Arduino sketch (ATmega328P) from a design: .ino, ESC timer, "
                   "embedded law and a generated gains header");
   fw->add_option("design", design_file, "Firmware design file (YAML: design, plant)")->required();
   fw->add_option("--out", out_dir, "Sketch directory to write")->required();
+  add_study_options(fw, fw_law, fw_plant);
   set_action(fw, [] {
-    const auto in = firmware::load_inputs(design_file);
+    const auto loaded = load_inputs(design_file, fw_law, fw_plant);
+    const auto& in = loaded.in;
     const auto files = firmware::generate_sketch(in.design);
     firmware::write_sketch(files, out_dir);
     Json names = Json::array();
     for (const auto& f : files) names.push_back(f.path);
     const auto p = firmware::controller_params(in.design);
     return Json{{"out", out_dir},
+                {"law", loaded.law},
                 {"files", names},
                 {"timing", timing_json(in.design)},
                 {"gains", {{"k_angle_us_per_deg", {p.k_angle_us_per_deg[0], p.k_angle_us_per_deg[1]}},
@@ -65,7 +133,7 @@ void register_firmware(CLI::App& app, GlobalOptions&) {
   });
 
 #ifdef QUADLAB_HAVE_PIL
-  static std::string elf, pil_design, pil_out;
+  static std::string elf, pil_design, pil_out, pil_law, pil_plant;
   static double duration_s = 0.0;
   auto* pil = app.add_subcommand(
       "pil", "Run the firmware ELF processor-in-the-loop on a simulated ATmega328P (simavr) "
@@ -76,8 +144,10 @@ void register_firmware(CLI::App& app, GlobalOptions&) {
                   "Simulated seconds after arming (default: to the end of the schedule)");
   pil->add_option("--out", pil_out, "Directory for pil.json, pil_serial.log, pil_response.tsv "
                                     "(default: beside the ELF)");
+  add_study_options(pil, pil_law, pil_plant);
   set_action(pil, [] {
-    const auto in = firmware::load_inputs(pil_design);
+    const auto loaded = load_inputs(pil_design, pil_law, pil_plant);
+    const auto& in = loaded.in;
     pil::PilOptions o;
     o.duration_s = duration_s > 0.0 ? duration_s : in.design.schedule.back().end_s;
     const auto run = pil::run_pil(elf, in.design, *in.plant, o);
@@ -114,6 +184,8 @@ void register_firmware(CLI::App& app, GlobalOptions&) {
            {"simulated_s", static_cast<double>(run.cycles_run) / firmware::TimingPlan::kCpuHz},
            {"wall_time_s", run.wall_time_s},
            {"stepinfo", stepinfo},
+           {"law", loaded.law},
+           {"plant", loaded.plant},
            {"timing", timing_json(in.design)},
            {"serial_log", log_path},
            {"response", resp_path}};

@@ -6,12 +6,14 @@
 //   θ_acc  = atan(−a_x/√(a_y² + a_z²))                        [°]
 //   θ      = α·(θ + ω·Ts) + (1 − α)·θ_acc                     complementary filter [°]
 //   r      = schedule(k·Ts)                                   [°]
-//   δ_i    = base_i − K_i1·θ − K_i2·ω + Kr_i·r + Ki_i·z       i = motor 4, motor 2 [µs]
+//   δ_i    = base_i − K_i1·θ − K_i2·ω + Kr_i·r − Ki_i·z       i = motor 4, motor 2 [µs]
 //   δ_i    ← clamp(δ_i, min, max)
 //   z      ← z + Ts·(r − θ)   (only when integral gains are set and no output saturated:
 //                              conditional integration, the usual anti-windup)
 //   pulse_i = round(δ_i · ticks_per_us)                       Timer1 ticks
-// The thesis's law is the case Ki = 0 (δ = base − K·x + k1·r, with Kr_i = K_i1).
+// The thesis's law is the case Ki = 0 (δ = base − K·x + k1·r, with Kr_i = K_i1). The integrator
+// enters with a minus sign like every feedback gain: u = −[K Ki]·[x; z] + Kr·r, the LQI convention
+// of design/lqi.h and of the rig study (docs/conventions.md, "Rig firmware law").
 // Gains are per degree because the firmware measures degrees; the generator converts the
 // design's SI gains once (include/quadlab/firmware/design.h).
 //
@@ -43,7 +45,7 @@ struct ControllerParams {
   float k_angle_us_per_deg[2];        ///< K_i1 [µs/°]
   float k_rate_us_per_deg_s[2];       ///< K_i2 [µs/(°/s)]
   float k_ref_us_per_deg[2];          ///< Kr_i [µs/°]
-  float k_int_us_per_deg_s[2];        ///< Ki_i [µs/(°·s)]; both 0 = no integrator
+  float k_int_us_per_deg_s[2];        ///< Ki_i [µs/(°·s)], enters as −Ki_i·z; both 0 = no integrator
   float min_us;                       ///< lower saturation limit [µs]
   float max_us;                       ///< upper saturation limit [µs]
   float ticks_per_us;                 ///< output timer ticks per µs (2 at 16 MHz / 8); a power of two
@@ -85,12 +87,24 @@ class RigController {
       k_rate_ticks_[i] = scale_ * params->k_rate_us_per_deg_s[i] * (1.0f / mpu6050::kGyroLsbPerDegS);
       k_int_ticks_[i] = scale_ * params->k_int_us_per_deg_s[i];
     }
+    // Proportional rows (K_2· = ρ·K_1·, also for Ki): every design on this rig's single-column
+    // input matrix has them (pole placement with the pseudo-inverse, LQR/LQI with diagonal R);
+    // ρ·v then saves a multiplication and an addition per step. The rows must agree to 1e-6
+    // relative, so the result differs from the two-row law by float rounding only.
+    rank_one_ = false;
+    if (params->k_angle_us_per_deg[0] != 0.0f) {
+      ratio_ = params->k_angle_us_per_deg[1] / params->k_angle_us_per_deg[0];
+      rank_one_ = proportional(params->k_rate_us_per_deg_s, ratio_) &&
+                  proportional(params->k_int_us_per_deg_s, ratio_);
+    }
     min_ticks_ = scale_ * params->min_us;
     max_ticks_ = scale_ * params->max_us;
     min_rounded_ = min_ticks_ + 0.5f;
     max_rounded_ = max_ticks_ + 0.5f;
-    min_ticks_int_ = static_cast<int32_t>(min_rounded_);
-    max_ticks_int_ = static_cast<int32_t>(max_rounded_);
+    min_ticks_int_ = static_cast<uint16_t>(min_rounded_);
+    max_ticks_int_ = static_cast<uint16_t>(max_rounded_);
+    min_rounded_bits_ = static_cast<int32_t>(float_bits(min_rounded_));
+    max_rounded_bits_ = static_cast<int32_t>(float_bits(max_rounded_));
     atan_ = atan_coefficients(filter_.one_minus_alpha());
     // base_i + Kr_i·r for every segment, once (in ticks, + 0.5 for the rounding below).
     for (uint8_t k = 0; k < params->schedule.count; ++k) {
@@ -122,26 +136,20 @@ class RigController {
     // The law runs in timer ticks: every µs quantity was scaled once by ticks_per_us, a power of
     // two, so the result is the law in µs followed by an exact scaling. Saturation compares the
     // rounded tick counts as integers (cheap on the AVR); the unrounded value is clamped with it.
-    bool saturated = false;
-    for (uint8_t i = 0; i < 2; ++i) {
-      // offset_ticks_ includes the +0.5 of rounding: rounded = u + 0.5, ticks = ⌊u + 0.5⌋ inside
-      // the limits (u > 0 there).
-      float rounded = offset_ticks_[i] - k_angle_ticks_[i] * angle - k_rate_ticks_[i] * gyro;
-      if (has_integrator_) rounded += k_int_ticks_[i] * integral_deg_s_;
-      const int32_t ticks = static_cast<int32_t>(rounded);
-      if (ticks < min_ticks_int_ || (ticks == min_ticks_int_ && rounded < min_rounded_)) {
-        rounded = min_rounded_;
-        out->pulse_ticks[i] = static_cast<uint16_t>(min_ticks_int_);
-        saturated = true;
-      } else if (ticks > max_ticks_int_ || (ticks == max_ticks_int_ && rounded > max_rounded_)) {
-        rounded = max_rounded_;
-        out->pulse_ticks[i] = static_cast<uint16_t>(max_ticks_int_);
-        saturated = true;
-      } else {
-        out->pulse_ticks[i] = static_cast<uint16_t>(ticks);
-      }
-      out->pwm_ticks_plus_half[i] = rounded;
+    // offset_ticks_ includes the +0.5 of rounding: rounded = u + 0.5, ticks = ⌊u + 0.5⌋ inside
+    // the limits. With proportional gain rows (rank_one_) motor 2's feedback is ρ times motor 4's.
+    float v4 = -(k_angle_ticks_[0] * angle + k_rate_ticks_[0] * gyro);
+    if (has_integrator_) v4 -= k_int_ticks_[0] * integral_deg_s_;
+    float v2;
+    if (rank_one_) {
+      v2 = ratio_ * v4;
+    } else {
+      v2 = -(k_angle_ticks_[1] * angle + k_rate_ticks_[1] * gyro);
+      if (has_integrator_) v2 -= k_int_ticks_[1] * integral_deg_s_;
     }
+    const bool sat4 = clamp_output(0, offset_ticks_[0] + v4, out);
+    const bool sat2 = clamp_output(1, offset_ticks_[1] + v2, out);
+    const bool saturated = sat4 || sat2;
     if (has_integrator_ && !saturated) integral_deg_s_ += p.sample_time_s * (r - angle);
     out->step = step_;
     out->reference_deg = r;
@@ -156,12 +164,45 @@ class RigController {
   float integral_deg_s() const { return integral_deg_s_; }
 
  private:
+  // Clamps `rounded` (δ_i in ticks + 0.5) to the limits and writes motor i's outputs; returns
+  // whether it saturated. The limits are positive, so the comparisons can use the bit patterns
+  // as signed integers (a negative value is a negative integer, below every positive limit).
+  bool clamp_output(uint8_t i, float rounded, StepOutput* out) const {
+    const int32_t bits = static_cast<int32_t>(float_bits(rounded));
+    bool saturated = true;
+    if (bits < min_rounded_bits_) {
+      rounded = min_rounded_;
+      out->pulse_ticks[i] = min_ticks_int_;
+    } else if (bits > max_rounded_bits_) {
+      rounded = max_rounded_;
+      out->pulse_ticks[i] = max_ticks_int_;
+    } else {
+      out->pulse_ticks[i] = floor_ticks(static_cast<uint32_t>(bits), rounded);
+      saturated = false;
+    }
+    out->pwm_ticks_plus_half[i] = rounded;
+    return saturated;
+  }
+
+  // |k[1] − ρ·k[0]| ≤ 1e-6·max(|k[0]|, |k[1]|)
+  static bool proportional(const float (&k)[2], float rho) {
+    const float d = abs_f(k[1] - rho * k[0]);
+    const float m = abs_f(k[0]) > abs_f(k[1]) ? abs_f(k[0]) : abs_f(k[1]);
+    return d <= 1e-6f * m;
+  }
+  // ⌊v⌋ for a float v in [1, 65536) with bit pattern `bits`. For 2048 ≤ v < 4096 (pulses of
+  // 1024…2048 µs at 2 ticks/µs, the usual ESC range) the exponent is 11 and the integer part is
+  // the top 12 bits of the 24-bit significand: a constant shift instead of a float conversion.
+  static uint16_t floor_ticks(uint32_t bits, float v) {
+    if ((bits >> 23) == 127u + 11u) return static_cast<uint16_t>(((bits & 0x7FFFFFu) | 0x800000u) >> 12);
+    return static_cast<uint16_t>(v);
+  }
 
   const ControllerParams* p_ = 0;
   ComplementaryFilter filter_;
   ScheduleCursor schedule_;
   uint32_t step_ = 0;
-  AtanCoefficients atan_ = {{0.0f, 0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, 0.0f};  // × (1 − α)
+  AtanCoefficients atan_ = {{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, 0.0f, 0.0f};  // × (1 − α)
   float segment_offsets_[kMaxScheduleSegments][2] = {};
   float scale_ = 2.0f;  // ticks per µs
   float offset_ticks_[2] = {0.0f, 0.0f};
@@ -172,10 +213,14 @@ class RigController {
   float max_ticks_ = 0.0f;
   float min_rounded_ = 0.0f;  // limits + 0.5, in the units of `rounded`
   float max_rounded_ = 0.0f;
-  int32_t min_ticks_int_ = 0;
-  int32_t max_ticks_int_ = 0;
+  int32_t min_rounded_bits_ = 0;  // their bit patterns
+  int32_t max_rounded_bits_ = 0;
+  uint16_t min_ticks_int_ = 0;  // ⌊limit + 0.5⌋ [ticks]
+  uint16_t max_ticks_int_ = 0;
   float integral_deg_s_ = 0.0f;
   bool has_integrator_ = false;
+  bool rank_one_ = false;  // motor 2's feedback = ratio_ × motor 4's
+  float ratio_ = 0.0f;
 };
 
 }  // namespace embedded

@@ -1,19 +1,26 @@
-// quadlab embedded code: a fast four-quadrant arctangent in degrees.
+// quadlab embedded code: a fast arctangent in degrees.
 //
-// avr-libc's atan2 costs about 2,400 cycles per call on the ATmega328P; this one costs one
-// float division, five multiplications and a few additions. Method:
-//   1. Fold (y, x) into the first octant: a = |y|, b = |x|, swapped so that a ≤ b.
-//   2. Reduce the octant further with atan(a/b) = 45° + atan((a − b)/(a + b)) when
-//      a > tan(22.5°)·b, so that the polynomial argument z satisfies |z| ≤ tan(22.5°) = 0.41421
-//      — the reduction chooses numerator and denominator BEFORE the single division.
-//   3. atan(z) ≈ z·(c0 + c1·z² + c2·z⁴ + c3·z⁶), a 7th-degree odd polynomial fitted to atan on
-//      [0, tan(22.5°)] by iteratively reweighted least squares (Lawson's minimax algorithm;
-//      numpy, see docs/firmware.md). Its approximation error is ≤ 1.09e-7 rad = 6.2e-6°
-//      in exact arithmetic; evaluated in float32 the total error of atan2_deg is ≤ 2e-5°
-//      (checked against the double atan2 on a dense grid in src/embedded_host/fast_math_test.cc).
-//   4. Undo the folding (90° − ·, 180° − ·, sign).
+// avr-libc's atan2 costs about 2,850 cycles per call on the ATmega328P (atan 2,330); the
+// accelerometer angle here costs one float division, one square root, four multiplications and
+// three to five additions. Method:
+//   1. Fold (y, x) into the first octant: a = |y|, b = |x|, swapped so that a ≤ b (the result is
+//      then 90° − ·, 180° − ·, and the sign of y is applied at the end).
+//   2. Pick a sector of the octant by comparing squares (for integer inputs exactly in integer
+//      arithmetic, mpu6050.h):  sector 0: a²/b² ≤ 1/16 − 1/128 (θ ≤ 13.16°);  sector 2:
+//      a²/b² > 1/2 + 1/64 (θ > 35.68°);  sector 1 in between. Each sector has a centre c whose
+//      arctangent is a constant and whose product with a or b is exact (a power of two):
+//        sector 0: c = 0    z = a/b
+//        sector 1: c = 1/2  z = (2a − b)/(2b + a)      atan(a/b) = atan(1/2) + atan(z)
+//        sector 2: c = 1    z = (a − b)/(a + b)        atan(a/b) = 45° + atan(z)
+//      so that |z| ≤ 0.23829 in every sector, with a single division.
+//   3. atan(z) ≈ z·(c0 + c1·z² + c2·z⁴), an odd 5th-degree polynomial fitted to atan on
+//      [0, 0.2386] by Lawson's minimax iteration (embedded/tools/fit_atan.py, numpy 1.24).
+//      Approximation error ≤ 8.9e-8 rad = 5.1e-6° in exact arithmetic; evaluated in float32 the
+//      error of atan2_deg is ≤ 2e-5° (test: src/embedded_host/fast_math_test.cc, dense grid
+//      against the double std::atan2).
 // The coefficients are those of atan in radians multiplied by 180/π, so the result is in degrees
-// with no extra multiplication.
+// with no extra multiplication; all of them can carry one more scale factor (the control step
+// uses the complementary filter's weight 1 − α).
 #ifndef QUADLAB_EMBEDDED_FAST_MATH_H
 #define QUADLAB_EMBEDDED_FAST_MATH_H
 
@@ -28,36 +35,62 @@ inline uint32_t float_bits(float x) {
   __builtin_memcpy(&u, &x, sizeof u);
   return u;
 }
+/// The float whose IEEE binary32 bits are `u`.
 inline float float_from_bits(uint32_t u) {
   float x;
   __builtin_memcpy(&x, &u, sizeof x);
   return x;
 }
 
-/// Coefficients of the arctangent, all multiplied by one scale factor (1 for degrees). The control
-/// step uses the set scaled by the filter weight 1 − α, which saves a multiplication per step.
+/// Coefficients of the arctangent, all multiplied by one scale factor (1 for degrees).
 struct AtanCoefficients {
-  float c[4];   ///< polynomial (see above) × scale
-  float q45;    ///< 45° × scale
-  float q90;    ///< 90° × scale
-  float q180;   ///< 180° × scale
+  float c[3];       ///< polynomial c0, c1, c2 (see above) × scale
+  float offset[3];  ///< arctangent of each sector's centre: 0°, atan(1/2), 45° × scale
+  float q90;        ///< 90° × scale
+  float q180;       ///< 180° × scale
 };
 
-/// The coefficients × scale (rounded once to float).
+/// The coefficients × scale (each rounded once to float).
 inline AtanCoefficients atan_coefficients(float scale) {
-  const AtanCoefficients k = {{5.729564251e+01f * scale, -1.908761373e+01f * scale,
-                               1.121908125e+01f * scale, -6.176356438e+00f * scale},
-                              45.0f * scale,
+  const AtanCoefficients k = {{5.7295628733e+01f * scale, -1.9077123622e+01f * scale,
+                               1.0688898445e+01f * scale},
+                              {0.0f, 26.565051177f * scale, 45.0f * scale},
                               90.0f * scale,
                               180.0f * scale};
   return k;
 }
 
+/// Sector (0, 1, 2, see above) of the folded ratio from the squares p = a² ≤ q = b² (any
+/// non-negative 32-bit integers): shifts and one subtraction, no multiplication.
+inline uint8_t atan_sector(uint32_t p, uint32_t q) {
+  if (p > (q >> 1) + (q >> 6)) return 2;   // p/q > 1/2 + 1/64
+  if (p > (q >> 4) - (q >> 7)) return 1;   // p/q > 1/16 − 1/128
+  return 0;
+}
+
+/// scale · atan(a/b) [°] for 0 ≤ a ≤ b, b > 0, in the given sector (atan_sector of a², b², or a
+/// float comparison with the same thresholds).
+inline float atan_folded(float a, float b, uint8_t sector, const AtanCoefficients& k) {
+  float z;
+  if (sector == 0) {
+    z = a / b;
+  } else if (sector == 1) {
+    // 2a, 2b exactly by incrementing the exponent (a, b > 0 and normal here: a/b > 0.23).
+    const float a2 = float_from_bits(float_bits(a) + 0x800000u);
+    const float b2 = float_from_bits(float_bits(b) + 0x800000u);
+    z = (a2 - b) / (b2 + a);
+  } else {
+    z = (a - b) / (a + b);
+  }
+  const float t = z * z;
+  const float r = z * (k.c[0] + t * (k.c[1] + t * k.c[2]));
+  return sector == 0 ? r : k.offset[sector] + r;
+}
+
 /// scale · atan2(y, x) in degrees for the coefficients of atan_coefficients(scale).
-/// y, x must not be NaN. The folding works on the bit patterns: |·| clears the sign bit, and two
-/// non-negative floats compare like their bit patterns as integers — cheap on an 8-bit CPU.
+/// y, x must not be NaN; atan2(±0, ±0) = 0. The folding works on the bit patterns: |·| clears the
+/// sign bit, and two non-negative floats compare like their bit patterns as integers.
 inline float atan2_scaled(float y, float x, const AtanCoefficients& k) {
-  const float kTanPi8 = 0.41421356f;
   const uint32_t kSign = 0x80000000u;
   const uint32_t by = float_bits(y);
   const uint32_t bx = float_bits(x);
@@ -72,16 +105,9 @@ inline float atan2_scaled(float y, float x, const AtanCoefficients& k) {
   if (b_bits == 0) return 0.0f;  // y = x = 0
   const float a = float_from_bits(a_bits);  // 0 ≤ a ≤ b
   const float b = float_from_bits(b_bits);
-  float r;
-  if (a > kTanPi8 * b) {  // 45° + atan((a − b)/(a + b))
-    const float z = (a - b) / (a + b);
-    const float z2 = z * z;
-    r = k.q45 + z * (k.c[0] + z2 * (k.c[1] + z2 * (k.c[2] + z2 * k.c[3])));
-  } else {
-    const float z = a / b;
-    const float z2 = z * z;
-    r = z * (k.c[0] + z2 * (k.c[1] + z2 * (k.c[2] + z2 * k.c[3])));
-  }
+  // The same thresholds as atan_sector, on the ratio: √(1/2 + 1/64), √(1/16 − 1/128).
+  const uint8_t sector = a > 0.71807033f * b ? 2 : (a > 0.23385359f * b ? 1 : 0);
+  float r = atan_folded(a, b, sector, k);
   if (swapped) r = k.q90 - r;
   if (bx & kSign) r = k.q180 - r;
   return (by & kSign) ? -r : r;

@@ -46,22 +46,33 @@ inline float gyro_deg_s(int16_t raw) { return static_cast<float>(raw) * (1.0f / 
 /// Angular rate [rad/s] from a raw gyro count.
 inline float gyro_rad_s(int16_t raw) { return gyro_deg_s(raw) * (kPi / 180.0f); }
 
-/// Pitch angle from gravity [°]: atan(−a_x/√(a_y² + a_z²)). The ratio does not depend on the
-/// accelerometer scale, so it is computed from the raw counts: a_y² + a_z² exactly in 32-bit
-/// integers, one square root, one fast atan2 (error ≤ 2e-5°, fast_math.h).
-inline float accel_pitch_deg(const RawSample& s) {
-  const int32_t ay = s.accel[1];
-  const int32_t az = s.accel[2];
-  const uint32_t sum = static_cast<uint32_t>(ay * ay) + static_cast<uint32_t>(az * az);
-  return atan2_deg(-static_cast<float>(s.accel[0]), sqrt_f(static_cast<float>(sum)));
+/// The same angle times the scale of `k` (atan_coefficients): the control step uses 1 − α.
+/// y = −a_x and x = √(a_y² + a_z²) ≥ 0, so atan2(y, x) = ±atan(min/max) folded once (x never
+/// negative). The octant swap and the sector (fast_math.h) are chosen in exact integer arithmetic
+/// on the squares y² and a_y² + a_z² before any float work.
+inline float accel_pitch_scaled(const RawSample& s, const AtanCoefficients& k) {
+  const int16_t ax = s.accel[0];
+  const uint32_t y2 = static_cast<uint32_t>(static_cast<int32_t>(ax) * ax);
+  const uint32_t x2 = static_cast<uint32_t>(static_cast<int32_t>(s.accel[1]) * s.accel[1]) +
+                      static_cast<uint32_t>(static_cast<int32_t>(s.accel[2]) * s.accel[2]);
+  const bool swapped = y2 > x2;  // |θ| > 45°
+  const uint32_t p = swapped ? x2 : y2;
+  const uint32_t q = swapped ? y2 : x2;
+  if (q == 0) return 0.0f;  // no reading at all
+  const float abs_y = static_cast<float>(ax < 0 ? -static_cast<int32_t>(ax) : static_cast<int32_t>(ax));
+  const float x = sqrt_f(static_cast<float>(x2));
+  float r = swapped ? atan_folded(x, abs_y, atan_sector(p, q), k)
+                    : atan_folded(abs_y, x, atan_sector(p, q), k);
+  if (swapped) r = k.q90 - r;
+  return ax > 0 ? -r : r;  // the sign of y = −a_x
 }
 
-/// The same angle times the scale of `k` (atan_coefficients): the control step uses 1 − α.
-inline float accel_pitch_scaled(const RawSample& s, const AtanCoefficients& k) {
-  const int32_t ay = s.accel[1];
-  const int32_t az = s.accel[2];
-  const uint32_t sum = static_cast<uint32_t>(ay * ay) + static_cast<uint32_t>(az * az);
-  return atan2_scaled(-static_cast<float>(s.accel[0]), sqrt_f(static_cast<float>(sum)), k);
+/// Pitch angle from gravity [°]: atan(−a_x/√(a_y² + a_z²)). The ratio does not depend on the
+/// accelerometer scale, so it is computed from the raw counts: squares exactly in 32-bit
+/// integers, one square root, one fast arctangent (error ≤ 2e-5°, fast_math.h).
+inline float accel_pitch_deg(const RawSample& s) {
+  const AtanCoefficients k = atan_coefficients(1.0f);
+  return accel_pitch_scaled(s, k);
 }
 
 }  // namespace mpu6050

@@ -65,7 +65,7 @@ class DoubleLaw {
     }
     for (int i = 0; i < 2; ++i) {
       double u = p_.base_us[i] - p_.k_angle_us_per_deg[i] * angle_ -
-                 p_.k_rate_us_per_deg_s[i] * o.rate + p_.k_ref_us_per_deg[i] * o.r +
+                 p_.k_rate_us_per_deg_s[i] * o.rate + p_.k_ref_us_per_deg[i] * o.r -
                  p_.k_int_us_per_deg_s[i] * z_;
       if (u < p_.min_us || u > p_.max_us) o.saturated = true;
       o.pwm[i] = std::clamp<double>(u, p_.min_us, p_.max_us);
@@ -115,6 +115,31 @@ TEST(Mpu6050, PitchFromGravityMatchesTheThesisFormula) {
       EXPECT_NEAR(qe::mpu6050::accel_pitch_deg(s), exact, 3e-5) << th << " " << lat;
     }
   }
+}
+
+// The integer-input path (octant and sector chosen on exact squares) over every raw reading:
+// a dense sweep of the angle with and without lateral tilt and uniformly random int16 triples.
+TEST(Mpu6050, PitchFromRawCountsOnADenseGridAndRandomReadings) {
+  double worst = 0.0;
+  const auto check = [&](const qe::mpu6050::RawSample& s) {
+    const double ax = s.accel[0], ay = s.accel[1], az = s.accel[2];
+    const double n = std::sqrt(ay * ay + az * az);
+    const double exact = (ax == 0.0 && n == 0.0) ? 0.0 : std::atan2(-ax, n) * kDeg;
+    worst = std::max(worst, std::abs(qe::mpu6050::accel_pitch_deg(s) - exact));
+  };
+  for (int i = -8999; i <= 8999; ++i) {
+    for (double lat : {0.0, 0.3}) check(sample_at(0.01 * i, 0.0, lat));
+  }
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> raw(-32768, 32767);
+  for (int i = 0; i < 200000; ++i) {
+    qe::mpu6050::RawSample s{};
+    for (auto& a : s.accel) a = static_cast<int16_t>(raw(rng));
+    check(s);
+  }
+  // fast atan2 bound (2e-5°) + float rounding of the √ argument (3e-6°)
+  EXPECT_LT(worst, 3e-5);
+  EXPECT_EQ(qe::mpu6050::accel_pitch_deg(qe::mpu6050::RawSample{}), 0.0f);
 }
 
 TEST(ComplementaryFilter, IsTheThesisRecursion) {
@@ -198,10 +223,42 @@ TEST(RigController, FloatLawMatchesTheDoubleReference) {
   EXPECT_LT(saturated_steps, 6000);
 }
 
+// Gain rows proportional to float precision (every design on this rig's input matrix): the law
+// takes the shared-row path (motor 2's feedback = ρ × motor 4's), with the same tolerance as above
+// plus the ratio's rounding (1e-6 relative of ≤ 200 µs: 2e-4 µs).
+TEST(RigController, SharedRowLawMatchesTheDoubleReference) {
+  auto p = thesis_params();
+  const float rho = -1.16057599f;
+  p.k_angle_us_per_deg[1] = rho * p.k_angle_us_per_deg[0];
+  p.k_rate_us_per_deg_s[1] = rho * p.k_rate_us_per_deg_s[0];
+  p.k_ref_us_per_deg[1] = rho * p.k_ref_us_per_deg[0];
+  p.k_int_us_per_deg_s[0] = -0.5f;
+  p.k_int_us_per_deg_s[1] = rho * -0.5f;
+  qe::RigController c;
+  c.reset(&p);
+  DoubleLaw ref(p);
+  int saturated_steps = 0;
+  for (int k = 0; k < 6100; ++k) {
+    const double t = 0.01 * k;
+    const auto s = sample_at(30.0 * std::sin(0.5 * t), 120.0 * std::cos(1.1 * t), 0.02);
+    qe::StepOutput o{};
+    c.step(s, &o);
+    const RefOut e = ref.step(s);
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_NEAR(o.pwm_us(static_cast<uint8_t>(i), p.ticks_per_us), e.pwm[i], 1e-3) << "k = " << k;
+    }
+    ASSERT_EQ(o.saturated, e.saturated) << "k = " << k;
+    saturated_steps += o.saturated;
+  }
+  EXPECT_GT(saturated_steps, 100);
+  EXPECT_LT(saturated_steps, 6000);
+}
+
 TEST(RigController, IntegratorRemovesAConstantOffsetAndStopsWhenSaturated) {
   auto p = thesis_params();
-  p.k_int_us_per_deg_s[0] = 2.0f;
-  p.k_int_us_per_deg_s[1] = -2.0f;
+  // −Ki·z (the LQI sign): z = ∫(r − θ) > 0 below the reference must raise motor 4, lower motor 2.
+  p.k_int_us_per_deg_s[0] = -2.0f;
+  p.k_int_us_per_deg_s[1] = 2.0f;
   qe::RigController c;
   c.reset(&p);
   DoubleLaw ref(p);

@@ -53,7 +53,8 @@ const uint16_t kArmTicks = {arm};             // arming: {arm_s} s
 const uint16_t kArmPulseTicks = {arm_pulse};        // arming pulse: {arm_us} µs
 const uint32_t kSerialBaud = {baud};
 
-// Law: δ_i = base_i − K_i1·θ − K_i2·ω + Kr_i·r + Ki_i·z   (θ [°], ω [°/s], r [°], δ [µs]);
+// Law: δ_i = base_i − K_i1·θ − K_i2·ω + Kr_i·r − Ki_i·z   (θ [°], ω [°/s], r [°], δ [µs],
+// z = ∫(r − θ)dt [°·s]);
 // index 0 = motor 4 (D3), 1 = motor 2 (D5).
 const quadlab::embedded::ControllerParams kParams = {{
     {ts_f},  // sample_time_s

@@ -6,62 +6,131 @@
 
 #include "quadlab/core/error.h"
 #include "quadlab/io/config.h"
-#include "quadlab/studies/rig_1dof.h"
 
 namespace quadlab::firmware {
 
 namespace {
 
-Eigen::Matrix2d matrix2(const io::Json& j, const std::string& what) {
-  const Matrix m = io::matrix_from_json(j, what);
-  if (m.rows() != 2 || m.cols() != 2) throw NumericalError("rig study: " + what + " is not 2×2");
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+const io::Json& member(const io::Json& j, const std::string& key, const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) {
+    throw NumericalError("rig study results: no '" + path + key + "'");
+  }
+  return j[key];
+}
+
+Matrix sized(const io::Json& j, const std::string& what, Eigen::Index rows, Eigen::Index cols) {
+  Matrix m;
+  try {
+    m = io::matrix_from_json(j, what);
+  } catch (const InputError& e) {
+    throw NumericalError(std::string("rig study results: ") + e.what());
+  }
+  if (m.rows() != rows || m.cols() != cols) {
+    throw NumericalError(fmt::format("rig study results: {} is {}×{}, expected {}×{}", what,
+                                     m.rows(), m.cols(), rows, cols));
+  }
   return m;
 }
 
-// The rig study's design as the firmware runs it: the study computes the gains (pole placement on
-// the model as published, θ in degrees; results.json "design") and we take its actuation limits,
-// base signal and controller sample time; the plant is the same as-published model.
-FirmwareInputs from_rig_study(const io::ConfigNode& root, const std::string& path) {
-  const studies::Rig1DofStudy study = studies::load_rig_1dof(root);
-  const studies::StudyOutput out = studies::run_rig_1dof_study(study);
-  const io::Json& R = out.results;
-  if (!R.contains("design") || !R.contains("model")) {
-    throw NumericalError(path + ": the rig study produced no design");
-  }
-  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-  const Eigen::Matrix2d K_deg = matrix2(R["design"]["K"], "design.K");
-  const Matrix kr_deg = io::matrix_from_json(R["design"]["K_r"], "design.K_r");
-  if (kr_deg.size() != 2) throw NumericalError(path + ": design.K_r is not 2×1");
-  FirmwareInputs in;
-  FirmwareDesign& d = in.design;
-  d.origin = path + " (rig-1dof study: pole placement on the model as published)";
-  d.sample_time_s = study.controller_sample_time_s;
-  d.K = K_deg * kDegPerRad;  // µs/° → µs/rad
-  d.k_ref = Eigen::Vector2d(kr_deg(0), kr_deg(1)) * kDegPerRad;
-  d.base_us = Eigen::Vector2d::Constant(study.base_signal_us);
-  d.min_us = study.min_signal_us;
-  d.max_us = study.max_signal_us;
-  try {
-    plan_timing(d);
-  } catch (const InputError& e) {
-    throw with_context(e, path);
-  }
-  const Eigen::Matrix2d A = matrix2(R["model"]["as_published"]["A"], "model.as_published.A");
-  const Eigen::Matrix2d B = matrix2(R["model"]["as_published"]["B"], "model.as_published.B");
-  in.plant = std::make_shared<LinearRigPlant>(A, B * (std::numbers::pi / 180.0), d.base_us, 0.0);
-  return in;
+double number(const io::Json& j, const std::string& what) {
+  if (!j.is_number()) throw NumericalError("rig study results: " + what + " is not a number");
+  return j.get<double>();
 }
 
 }  // namespace
 
+void take_from_rig_results(const io::Json& R, RigStudyLaw law, RigStudyDesign& d) {
+  const io::Json& design = member(R, "design", "");
+  d.k_int_deg.setZero();
+  switch (law) {
+    case RigStudyLaw::kPolePlacement: {
+      d.K_deg = sized(member(design, "K", "design."), "design.K", 2, 2);
+      d.k_ref_deg = sized(member(design, "K_r", "design."), "design.K_r", 2, 1);
+      break;
+    }
+    case RigStudyLaw::kPolePlacementPhysical: {
+      const io::Json& g = member(design, "physical_plant_gain", "design.");
+      d.K_deg = sized(member(g, "K", "design.physical_plant_gain."), "design.physical_plant_gain.K", 2, 2);
+      d.k_ref_deg = sized(member(g, "K_r", "design.physical_plant_gain."),
+                          "design.physical_plant_gain.K_r", 2, 1);
+      break;
+    }
+    case RigStudyLaw::kLqi: {
+      const io::Json& rows = member(R, "comparison", "");
+      const io::Json* row = nullptr;
+      for (const auto& r : rows) {
+        if (r.is_object() && r.value("name", "") == "lqi") row = &r;
+      }
+      if (!row) throw NumericalError("rig study results: no 'lqi' row in 'comparison'");
+      const Matrix K = sized(member(*row, "K", "comparison[lqi]."), "comparison[lqi].K", 2, 3);
+      // The study's law (sim::IntegralStateFeedbackLaw): δ = base − K_x·x − K_i·z + K_x(:,1)·r.
+      d.K_deg = K.leftCols(2);
+      d.k_int_deg = K.col(2);
+      d.k_ref_deg = K.col(0);
+      break;
+    }
+  }
+  d.rig.inertia_kg_m2 = number(member(member(R, "inertia", ""), "Jx", "inertia."), "inertia.Jx");
+  const io::Json& motors = member(member(R, "identification", ""), "motors", "identification.");
+  if (!motors.is_array() || motors.size() != 2) {
+    throw NumericalError("rig study results: identification.motors must hold motor4 and motor2");
+  }
+  for (const auto& m : motors) {
+    const std::string name = m.value("name", "");
+    models::ThrustLine line{number(member(m, "slope", "identification.motors[]."), name + ".slope"),
+                            number(member(m, "intercept", "identification.motors[]."), name + ".intercept")};
+    if (name == "motor4") {
+      d.rig.motor4 = line;
+    } else if (name == "motor2") {
+      d.rig.motor2 = line;
+    } else {
+      throw NumericalError("rig study results: unknown motor '" + name + "'");
+    }
+  }
+  const io::Json& pub = member(member(R, "model", ""), "as_published", "model.");
+  d.A_as_published = sized(member(pub, "A", "model.as_published."), "model.as_published.A", 2, 2);
+  d.B_as_published = sized(member(pub, "B", "model.as_published."), "model.as_published.B", 2, 2);
+}
+
+FirmwareInputs inputs_from_rig_study(const RigStudyDesign& s, RigStudyPlant plant) {
+  FirmwareInputs in;
+  FirmwareDesign& d = in.design;
+  d.origin = s.origin;
+  d.sample_time_s = s.sample_time_s;
+  d.K = s.K_deg * kDegPerRad;  // µs/° → µs/rad (the rate column: µs/(°/s) → µs/(rad/s))
+  d.k_ref = s.k_ref_deg * kDegPerRad;
+  d.k_int = s.k_int_deg * kDegPerRad;
+  d.base_us = Eigen::Vector2d::Constant(s.base_signal_us);
+  d.min_us = s.min_signal_us;
+  d.max_us = s.max_signal_us;
+  try {
+    plan_timing(d);
+  } catch (const InputError& e) {
+    throw with_context(e, s.origin);
+  }
+  if (plant == RigStudyPlant::kNonlinear) {
+    models::RigPlantOptions o = s.plant_options;
+    o.base_signal_us = s.base_signal_us;
+    in.plant = std::make_shared<NonlinearRigPlant>(s.rig, o);
+  } else {
+    if (!s.A_as_published || !s.B_as_published) {
+      throw InputError(s.origin + ": the as-published linear model is not available");
+    }
+    in.plant = std::make_shared<LinearRigPlant>(*s.A_as_published,
+                                                *s.B_as_published * (std::numbers::pi / 180.0),
+                                                d.base_us, 0.0);
+  }
+  return in;
+}
+
 FirmwareInputs load_inputs(const std::string& path) {
   const io::ConfigNode root = io::ConfigNode::load_file(path);
   if (root.has("study")) {
-    const std::string kind = root.string("study");
-    if (kind != "rig-1dof") {
-      root.at("study").fail(fmt::format("the firmware is for the rig-1dof study, not '{}'", kind));
-    }
-    return from_rig_study(root, path);
+    root.at("study").fail(
+        "this is a study file: its design is read by the study (the `firmware` and `pil` "
+        "commands do that), not by firmware::load_inputs");
   }
   root.check_keys({"design", "plant"});
   FirmwareInputs in;

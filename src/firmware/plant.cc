@@ -1,5 +1,7 @@
 #include "quadlab/firmware/plant.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,9 +20,46 @@ LinearRigPlant::LinearRigPlant(const Eigen::Matrix2d& A, const Eigen::Matrix2d& 
 }
 
 RigState LinearRigPlant::derivative(const RigState& x, const EscCommand& u_us) const {
-  RigState dx = A_ * x + B_ * (u_us - u0_);
-  dx[1] += d_;
-  return dx;
+  const Eigen::Vector2d d2 = A_ * x.head<2>() + B_ * (u_us - u0_);
+  return RigState(d2[0], d2[1] + d_, 0.0, 0.0);
+}
+
+RigState LinearRigPlant::rest_state(const EscCommand&) const { return RigState::Zero(); }
+
+std::string LinearRigPlant::description() const {
+  return "linear model x' = A x + B (u - u0) (thesis eq. 3.8)";
+}
+
+NonlinearRigPlant::NonlinearRigPlant(const models::Rig1DofParameters& rig,
+                                     const models::RigPlantOptions& options)
+    : rig_(rig), options_(options) {
+  models::validate(rig_);
+  if (options_.motor_lag && !(options_.motor_time_constant_s > 0.0 &&
+                              std::isfinite(options_.motor_time_constant_s))) {
+    throw InputError("rig plant: the motor time constant must be positive");
+  }
+  if (options_.friction && !(options_.viscous_friction_N_m_s_per_rad >= 0.0 &&
+                             std::isfinite(options_.viscous_friction_N_m_s_per_rad))) {
+    throw InputError("rig plant: the viscous friction must be non-negative");
+  }
+  if (!std::isfinite(options_.base_signal_us)) throw InputError("rig plant: base signal not finite");
+}
+
+RigState NonlinearRigPlant::derivative(const RigState& x, const EscCommand& u_us) const {
+  return models::rig_dynamics(rig_, options_, x, u_us, 0.0);
+}
+
+RigState NonlinearRigPlant::rest_state(const EscCommand& u_us) const {
+  return models::rig_rest_state(rig_, options_, u_us);
+}
+
+std::string NonlinearRigPlant::description() const {
+  return fmt::format("nonlinear rig model (models/rig_1dof.h): affine thrust {}, motor lag {}{}, "
+                     "friction {}",
+                     options_.affine_thrust ? "on" : "off", options_.motor_lag ? "on" : "off",
+                     options_.motor_lag ? fmt::format(" (tau = {} s)", options_.motor_time_constant_s)
+                                        : std::string(),
+                     options_.friction ? "on" : "off");
 }
 
 LinearRigPlant LinearRigPlant::thesis_as_published() {

@@ -43,7 +43,7 @@ class ReferenceLaw {
     for (int i = 0; i < 2; ++i) {
       // gains per degree: µs/rad · rad/deg
       double u = d_.base_us[i] - d_.K(i, 0) / kDegPerRad * angle_ -
-                 d_.K(i, 1) / kDegPerRad * o.rate_deg_s + d_.k_ref[i] / kDegPerRad * o.r_deg +
+                 d_.K(i, 1) / kDegPerRad * o.rate_deg_s + d_.k_ref[i] / kDegPerRad * o.r_deg -
                  d_.k_int[i] / kDegPerRad * z_;
       if (u < d_.min_us || u > d_.max_us) saturated = true;
       u = std::clamp(u, d_.min_us, d_.max_us);
@@ -91,8 +91,8 @@ LoopResponse run(const FirmwareDesign& d, const RigPlant& plant, const SilOption
   const double tick_s = 1.0 / (TimingPlan::kTicksPerUs * 1e6);
   const auto steps = static_cast<long long>(std::floor(o.duration_s / Ts + 1e-9)) + 1;
   LoopResponse r;
-  RigState x = RigState::Zero();
   EscCommand u = d.base_us;
+  RigState x = plant.rest_state(u);
   double t = 0.0;  // plant time
   // Moves the plant to time `to` with u held.
   const auto go = [&](double to) {

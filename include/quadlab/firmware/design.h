@@ -3,8 +3,10 @@
 // the generated sketch (firmware/sketch/esc_timer1.h).
 //
 // Law (thesis 000, App. B, generalised with an optional integrator):
-//   δ_i = base_i − K_i·[θ; ω] + kr_i·r + ki_i·∫(r − θ)dt,   δ_i ← clamp(δ_i, min, max)
-// i = motor 4 (pin D3), motor 2 (pin D5); θ [rad], ω [rad/s], r [rad], δ [µs].
+//   δ_i = base_i − K_i·[θ; ω] − ki_i·z + kr_i·r,   z = ∫(r − θ)dt,   δ_i ← clamp(δ_i, min, max)
+// i = motor 4 (pin D3), motor 2 (pin D5); θ [rad], ω [rad/s], r [rad], δ [µs]. Every feedback
+// gain, the integrator's included, enters with a minus sign: u = −[K ki]·[x; z] + kr·r, the LQI
+// convention of design/lqi.h and the rig study (docs/conventions.md, "Rig firmware law").
 #pragma once
 
 #include <Eigen/Core>
@@ -35,7 +37,7 @@ struct FirmwareDesign {
   double sample_time_s = 0.01;              ///< Ts [s]
   Eigen::Matrix2d K = Eigen::Matrix2d::Zero();  ///< columns: [µs/rad, µs/(rad/s)]
   Eigen::Vector2d k_ref = Eigen::Vector2d::Zero();  ///< [µs/rad]
-  Eigen::Vector2d k_int = Eigen::Vector2d::Zero();  ///< [µs/(rad·s)]; zero = no integrator
+  Eigen::Vector2d k_int = Eigen::Vector2d::Zero();  ///< ki [µs/(rad·s)], enters as −ki·z; zero = no integrator
   Eigen::Vector2d base_us{1300.0, 1300.0};  ///< base signal [µs]
   double min_us = 1200.0;                   ///< saturation [µs]
   double max_us = 1400.0;
@@ -77,7 +79,7 @@ embedded::ControllerParams controller_params(const FirmwareDesign& design);
 
 /// Reads a plain firmware design file (the fields of FirmwareDesign; docs/firmware.md):
 ///   sample_time_s, gain_matrix (2×2, with gain_unit: us_per_rad | us_per_deg), reference_gain,
-///   integral_gain (optional), base_signal_us (2), saturation_us [min, max], filter_alpha,
+///   integral_gain (optional; enters as −integral_gain·z), base_signal_us (2), saturation_us [min, max], filter_alpha,
 ///   schedule (list of {until_s, reference_deg}), arm_time_s, arm_pulse_us, serial_baud.
 /// Errors name the file, line and key (InputError).
 FirmwareDesign design_from_config(const io::ConfigNode& node);

@@ -200,21 +200,22 @@ Json step_json(const lti::StepInfo& s) {
 }  // namespace
 
 // ------------------------------------------------------------------------------------------
+LoopDesign design_loop(const lti::StateSpace& plant, const BrysonSpec& b) {
+  const auto w = design::bryson(b.max_states, b.max_inputs);
+  const design::LqiResult r = design::lqi(plant, w.Q, w.R);
+  const Eigen::Index n = plant.nx(), p = plant.ny();
+  const Matrix Acl = r.augmented.A() - r.augmented.B() * r.K;
+  Matrix Br = Matrix::Zero(n + p, p);
+  Br.bottomRows(p) = Matrix::Identity(p, p);
+  Matrix Ccl = Matrix::Zero(p, n + p);
+  Ccl.leftCols(n) = plant.C();
+  return LoopDesign{r.K, r.lqr.poles, r.lqr.warnings, lti::StateSpace(Acl, Br, Ccl, Matrix::Zero(p, p))};
+}
+
 ThesisLoops design_thesis_loops(const QuadrotorParams& P, const BrysonSpec& attitude, const BrysonSpec& altitude,
                                 const BrysonSpec& xy) {
   const HoverSubsystems sub = hover_subsystems(P);
-  const auto make = [](const lti::StateSpace& plant, const BrysonSpec& b) {
-    const auto w = design::bryson(b.max_states, b.max_inputs);
-    const design::LqiResult r = design::lqi(plant, w.Q, w.R);
-    const Eigen::Index n = plant.nx(), p = plant.ny();
-    const Matrix Acl = r.augmented.A() - r.augmented.B() * r.K;
-    Matrix Br = Matrix::Zero(n + p, p);
-    Br.bottomRows(p) = Matrix::Identity(p, p);
-    Matrix Ccl = Matrix::Zero(p, n + p);
-    Ccl.leftCols(n) = plant.C();
-    return LoopDesign{r.K, r.lqr.poles, r.lqr.warnings, lti::StateSpace(Acl, Br, Ccl, Matrix::Zero(p, p))};
-  };
-  return {make(sub.attitude, attitude), make(sub.altitude, altitude), make(sub.xy, xy)};
+  return {design_loop(sub.attitude, attitude), design_loop(sub.altitude, altitude), design_loop(sub.xy, xy)};
 }
 
 HoverRun simulate_hover_loop(const HoverLoopConfig& cfg, const std::function<HoverReferences(double)>& refs,
@@ -360,24 +361,54 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   // Cascade: the thesis's loops in cascade, and the redesign.
   const Matrix A_thesis_cascade = cascade_closed_loop_matrix(P, loops.gains());
   const ComplexVector thesis_poles = lti::sorted_eigenvalues(A_thesis_cascade);
-  const CascadeDesign cd = design_cascade(P, loops, s.xy, s.cascade_bandwidth_ratio);
+  const CascadeDesign cd = design_cascade(P, loops, s.xy_redesign, s.cascade_bandwidth_ratio);
   D.cascade_thesis_poles = thesis_poles;
   D.cascade_designed_poles = cd.poles;
+  // The redesigned gains (Table 3.1): thesis attitude loop, redesigned altitude loop, XY loop of
+  // the cascade redesign. Used for x/y on the nonlinear plant and for the trajectories.
+  const LoopDesign alt_re = design_loop(hover_subsystems(P).altitude, s.altitude_redesign);
   HoverGains cascade_gains = loops.gains();
   cascade_gains.K_xy = cd.K_xy;
+  cascade_gains.K_alt = alt_re.K;
 
   // Linear cascade step metrics for x, y (references x_r, y_r enter ḋx, ḋy: rows 16, 17).
   Json cascade_metrics;
-  {
-    const Matrix Acl = cascade_closed_loop_matrix(P, cascade_gains);
+  const auto cascade_system = [&](const HoverGains& g) {
+    const Matrix Acl = cascade_closed_loop_matrix(P, g);
     Matrix Br = Matrix::Zero(kCascadeStates, 2);
     Br(kDx, 0) = Br(kDy, 1) = 1.0;
     Matrix C = Matrix::Zero(2, kCascadeStates);
     C(0, kX) = C(1, kY) = 1.0;
-    const lti::StateSpace cl(Acl, Br, C, Matrix::Zero(2, 2));
+    return lti::StateSpace(Acl, Br, C, Matrix::Zero(2, 2));
+  };
+  std::optional<lti::StepInfo> cascade_step[2];
+  {
+    const lti::StateSpace cl = cascade_system(cascade_gains);
     if (cd.stable) {
-      cascade_metrics["x"] = step_json(lti::step_info(cl, 0, 0));
-      cascade_metrics["y"] = step_json(lti::step_info(cl, 1, 1));
+      cascade_step[0] = lti::step_info(cl, 0, 0);
+      cascade_step[1] = lti::step_info(cl, 1, 1);
+      cascade_metrics["x"] = step_json(*cascade_step[0]);
+      cascade_metrics["y"] = step_json(*cascade_step[1]);
+    }
+  }
+  // Why the bandwidth ratio alone cannot meet Table 3.1: the x step of the cascade against the
+  // ratio, from the thesis's XY maxima and from the redesign's (integral maxima dx, dy).
+  Json ratio_sweep = Json::array();
+  for (const double ratio : {3.0, 5.0, 8.0, 10.0}) {
+    for (const auto& [base, spec] : {std::pair<const char*, const BrysonSpec*>{"thesis", &s.xy},
+                                     std::pair<const char*, const BrysonSpec*>{"redesign", &s.xy_redesign}}) {
+      const CascadeDesign c = design_cascade(P, loops, *spec, ratio);
+      HoverGains g = cascade_gains;
+      g.K_xy = c.K_xy;
+      Json row{{"bandwidth_ratio", ratio}, {"xy_maxima", base}, {"stable", c.stable}, {"rho", c.rho}};
+      if (c.stable) {
+        const lti::StepInfo si = lti::step_info(cascade_system(g), 0, 0);
+        row["overshoot"] = opt(si.overshoot_percent);
+        row["rise_time"] = opt(si.rise_time_s);
+        row["meets_table_3_1"] = si.overshoot_percent.value_or(1e9) <= s.max_overshoot_percent[3] &&
+                                 si.rise_time_s.value_or(1e9) <= s.max_rise_time_s[3];
+      }
+      ratio_sweep.push_back(row);
     }
   }
   R["cascade"] = {{"thesis_poles", io::complex_to_json(thesis_poles)},
@@ -391,14 +422,44 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
                     {"rho", cd.rho},
                     {"inner_bandwidth_rad_s", cd.inner_bandwidth_rad_s},
                     {"outer_bandwidth_rad_s", cd.outer_bandwidth_rad_s},
+                    {"xy_maxima", {{"max_states", io::vector_to_json(s.xy_redesign.max_states)},
+                                   {"max_inputs", io::vector_to_json(s.xy_redesign.max_inputs)}}},
                     {"K_xy", io::matrix_to_json(cd.K_xy)},
                     {"poles", io::complex_to_json(cd.poles)},
                     {"stable", cd.stable},
-                    {"step", cascade_metrics}}}};
+                    {"step", cascade_metrics},
+                    {"ratio_sweep", ratio_sweep}}}};
+
+  // The redesign against Table 3.1 (the thesis's loops stay as printed above).
+  {
+    const lti::StepInfo zs = lti::step_info(alt_re.closed_loop, 0, 0);
+    R["redesign"] = {
+        {"explanation",
+         "Table 3.1 asks overshoot <= 5 % and rise time <= 2 s (x, y) / 4 s (z). The thesis's altitude loop "
+         "overshoots 6.78 %: the redesign weights the climb rate more (smaller Bryson maximum of vz) and the "
+         "integral less (larger maximum of dz). The cascade's x/y overshoot barely depends on the bandwidth ratio "
+         "(ratio_sweep: about 5.3 % at ratio 3 to 7.2 % at 10, and rise times above 2 s from ratio 10), so the "
+         "redesign lowers the integral weight of the XY loop (larger maxima of dx, dy) at the same ratio."},
+        {"altitude",
+         {{"max_states", io::vector_to_json(s.altitude_redesign.max_states)},
+          {"max_inputs", io::vector_to_json(s.altitude_redesign.max_inputs)},
+          {"K", io::matrix_to_json(alt_re.K)},
+          {"poles", io::complex_to_json(alt_re.poles)},
+          {"step", step_json(zs)}}},
+        {"xy",
+         {{"max_states", io::vector_to_json(s.xy_redesign.max_states)},
+          {"max_inputs", io::vector_to_json(s.xy_redesign.max_inputs)},
+          {"bandwidth_ratio", s.cascade_bandwidth_ratio},
+          {"rho", cd.rho},
+          {"K_xy", io::matrix_to_json(cd.K_xy)},
+          {"step", cascade_metrics}}}};
+  }
 
   // Nonlinear-plant closed loop used by the scenarios: thesis loops; x/y through the designed
   // cascade (the thesis cascade is unstable).
-  const auto nl_config = [&](Channel c, PlantKind plant) {
+  // `gains`: nullptr = the thesis loops for φ θ ψ z and the redesigned cascade for x, y (the
+  // scenarios); otherwise these gains (x, y always through the cascade).
+  const auto nl_config = [&](Channel c, PlantKind plant, const HoverGains* gains = nullptr) {
     HoverLoopConfig cfg;
     cfg.params = P;
     cfg.plant = plant;
@@ -407,14 +468,15 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
     cfg.motor_lag = s.motor_lag;
     cfg.saturate = false;
     cfg.xy_loop = c == Channel::kX || c == Channel::kY;
-    cfg.gains = cfg.xy_loop ? cascade_gains : loops.gains();
+    cfg.gains = gains ? *gains : cfg.xy_loop ? cascade_gains : loops.gains();
     return cfg;
   };
-  const auto nl_run = [&](Channel c, Shape shape, double amp, double duration, PlantKind plant) {
+  const auto nl_run = [&](Channel c, Shape shape, double amp, double duration, PlantKind plant,
+                          const HoverGains* gains = nullptr) {
     const long steps = std::lround(duration / s.dt_s);
     const double w = s.sine_omega_rad_s;
     const HoverRun run = simulate_hover_loop(
-        nl_config(c, plant), [&](double t) { return channel_reference(c, amp * shape_value(shape, t, w)); }, steps,
+        nl_config(c, plant, gains), [&](double t) { return channel_reference(c, amp * shape_value(shape, t, w)); }, steps,
         std::max(1L, std::lround(0.005 / s.dt_s)));
     const Vector y = run.states.row(state_of(c)).transpose() / amp;
     return std::make_pair(run, y);
@@ -425,6 +487,7 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   lti::LsimOptions foh;
   foh.hold = lti::InputHold::kFoh;
   Json step = Json::object(), ramp = Json::object(), sine = Json::object(), reqs = Json::array();
+  Json req_summary = Json::object();
   for (Channel c : s.channels) {
     const int ci = static_cast<int>(c);
     const ChannelMap m = channel_map(c);
@@ -473,7 +536,7 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
     if (nrun.finite) nl_step = lti::step_info(nrun.t, ny, dso);
     js["nonlinear"] = nl_step ? step_json(*nl_step) : Json{{"diverged", true}};
     js["nonlinear"]["amplitude"] = amp;
-    js["nonlinear"]["loop"] = (c == Channel::kX || c == Channel::kY) ? "designed cascade" : "thesis loops";
+    js["nonlinear"]["loop"] = (c == Channel::kX || c == Channel::kY) ? "redesigned cascade" : "thesis loops";
     step[name] = js;
     {
       const double dt = 1e-3;
@@ -492,21 +555,67 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
       D.steps.push_back(std::move(r));
     }
 
-    // Requirements (Table 3.1).
-    const auto req_row = [&](const std::string& plant, const lti::StepInfo& si) {
-      const std::optional<double> rise = s.rise_time_0to100 ? si.rise_time_0to100_s : si.rise_time_s;
-      const double os = si.overshoot_percent.value_or(0.0);
-      reqs.push_back({{"channel", name},
-                      {"plant", plant},
-                      {"overshoot", io::number_or_null(os)},
-                      {"rise_time", opt(rise)},
-                      {"max_overshoot", s.max_overshoot_percent[ci]},
-                      {"max_rise_time", s.max_rise_time_s[ci]},
-                      {"overshoot_ok", si.overshoot_percent.has_value() && os <= s.max_overshoot_percent[ci]},
-                      {"rise_ok", rise.has_value() && *rise <= s.max_rise_time_s[ci]}});
+    // Requirements (Table 3.1), for the thesis's loops and for the redesign.
+    const auto req_row = [&](const std::string& design, const std::string& plant, const std::optional<lti::StepInfo>& si,
+                             const std::string& loop) {
+      Json row{{"design", design},
+               {"channel", name},
+               {"plant", plant},
+               {"loop", loop},
+               {"max_overshoot", s.max_overshoot_percent[ci]},
+               {"max_rise_time", s.max_rise_time_s[ci]}};
+      if (!si) {
+        row["diverged"] = true;
+        row["overshoot"] = nullptr;
+        row["rise_time"] = nullptr;
+        row["overshoot_ok"] = false;
+        row["rise_ok"] = false;
+      } else {
+        const std::optional<double> rise = s.rise_time_0to100 ? si->rise_time_0to100_s : si->rise_time_s;
+        const double os = si->overshoot_percent.value_or(0.0);
+        row["overshoot"] = io::number_or_null(os);
+        row["rise_time"] = opt(rise);
+        row["overshoot_ok"] = si->overshoot_percent.has_value() && os <= s.max_overshoot_percent[ci];
+        row["rise_ok"] = rise.has_value() && *rise <= s.max_rise_time_s[ci];
+      }
+      Json& sum = req_summary[design];
+      if (!sum.contains("met")) sum = {{"met", true}, {"failures", Json::array()}};
+      if (!row["overshoot_ok"].get<bool>() || !row["rise_ok"].get<bool>()) {
+        sum["met"] = false;
+        sum["failures"].push_back(
+            !si ? fmt::format("{} {}: diverged ({})", name, plant, loop)
+                : fmt::format("{} {}: overshoot {:.3f} % (max {:g}), rise time {} s (max {:g})", name, plant,
+                              row["overshoot"].get<double>(), s.max_overshoot_percent[ci],
+                              row["rise_time"].is_null() ? "none" : fmt::format("{:.4f}", row["rise_time"].get<double>()),
+                              s.max_rise_time_s[ci]));
+      }
+      reqs.push_back(row);
     };
-    req_row("linear", lin_step);
-    if (nl_step) req_row("nonlinear", *nl_step);
+    const bool xy_channel = c == Channel::kX || c == Channel::kY;
+    req_row("thesis", "linear", lin_step, "thesis single loop");
+    if (xy_channel) {
+      // The thesis's XY loop really fed in cascade (it is unstable there, see `cascade`).
+      const HoverGains thesis_gains = loops.gains();
+      const auto [trun, ty] = nl_run(c, Shape::kStep, amp, s.step_duration_s, PlantKind::kNonlinear, &thesis_gains);
+      std::optional<lti::StepInfo> ts;
+      if (trun.finite && ty.cwiseAbs().maxCoeff() < 10.0) ts = lti::step_info(trun.t, ty, dso);
+      req_row("thesis", "nonlinear", ts, "thesis loops in cascade");
+    } else {
+      req_row("thesis", "nonlinear", nl_step, "thesis single loop");
+    }
+    if (c == Channel::kZ) {
+      req_row("redesigned", "linear", lti::step_info(alt_re.closed_loop, 0, 0), "redesigned altitude loop");
+      const auto [zrun, zy] = nl_run(c, Shape::kStep, amp, s.step_duration_s, PlantKind::kNonlinear, &cascade_gains);
+      std::optional<lti::StepInfo> zs;
+      if (zrun.finite) zs = lti::step_info(zrun.t, zy, dso);
+      req_row("redesigned", "nonlinear", zs, "redesigned altitude loop");
+    } else if (xy_channel) {
+      req_row("redesigned", "linear", cascade_step[c == Channel::kX ? 0 : 1], "redesigned cascade");
+      req_row("redesigned", "nonlinear", nl_step, "redesigned cascade");
+    } else {
+      req_row("redesigned", "linear", lin_step, "thesis attitude loop (unchanged)");
+      req_row("redesigned", "nonlinear", nl_step, "thesis attitude loop (unchanged)");
+    }
 
     // Ramp: linear single loop by lsim on a uniform grid; lag t − y(t).
     {
@@ -595,6 +704,33 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   R["ramp"] = ramp;
   R["sine"] = sine;
   R["requirements"] = reqs;
+  R["requirements_summary"] = req_summary;
+
+  // The cascade step comparison (figure cascade_steps): x and z steps.
+  {
+    const double dt = 1e-3;
+    const long n = std::lround(s.step_duration_s / dt) + 1;
+    const Vector t = Vector::LinSpaced(n, 0.0, (n - 1) * dt);
+    const auto add = [&](std::vector<HoverReportData::Comparison>& to, const std::string& label,
+                         const lti::StateSpace& sys, Eigen::Index in, Eigen::Index outp) {
+      const lti::TimeResponse r = lti::step(sys, in, t);
+      HoverReportData::Comparison c{label, {}, {}};
+      // An unstable response is cut where it leaves the plotted range |y| <= 2.5.
+      Eigen::Index k = 0;
+      while (k < n && std::isfinite(r.y(outp, k)) && std::abs(r.y(outp, k)) <= 2.5) ++k;
+      c.t_s = thinned(t.head(k));
+      c.y = thinned(r.y.row(outp).head(k).transpose());
+      to.push_back(std::move(c));
+    };
+    add(D.cascade_x_steps, "thesis XY loop, ideal attitude (linear)", loops.xy.closed_loop, 0, 0);
+    add(D.cascade_x_steps, "thesis loops in cascade (linear, unstable)", cascade_system(loops.gains()), 0, 0);
+    if (cd.stable) add(D.cascade_x_steps, "redesigned cascade (linear)", cascade_system(cascade_gains), 0, 0);
+    for (const auto& r : D.steps)
+      if (r.channel == "x" && !r.nonlinear.empty())
+        D.cascade_x_steps.push_back({"redesigned cascade (nonlinear plant)", r.nl_t_s, r.nonlinear});
+    add(D.altitude_steps, "thesis altitude loop (linear)", loops.altitude.closed_loop, 0, 0);
+    add(D.altitude_steps, "redesigned altitude loop (linear)", alt_re.closed_loop, 0, 0);
+  }
 
   // Trajectories on the nonlinear plant with the designed cascade and rotor saturation.
   Json traj = Json::object();
@@ -647,6 +783,15 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
                          p.position_m.x(), p.position_m.y(), p.position_m.z());
     }
     const Eigen::Vector3d rms = (sq / static_cast<double>(run.t.size())).cwiseSqrt();
+    // Followed: finite, and the error over the second half of the run (after the start-up
+    // transient: the helix starts 1 m away from the vehicle) below max_tracking_error_m.
+    double late_error = 0.0;
+    for (Eigen::Index k = run.t.size() / 2; k < run.t.size(); ++k) {
+      const sim::PositionReference p = sim::trajectory_reference(tr, run.t[k], s.trajectory_options);
+      const double e = (run.states.col(k).segment<3>(kX) - p.position_m).cwiseAbs().maxCoeff();
+      late_error = std::isfinite(e) ? std::max(late_error, e) : std::numeric_limits<double>::infinity();
+    }
+    const bool followed = run.finite && late_error <= s.max_tracking_error_m;
     const std::string name = sim::to_string(tr);
     out.files.emplace_back("trajectories/" + name + ".csv", csv);
     if (!path.x.empty()) D.trajectories.push_back(std::move(path));
@@ -658,7 +803,20 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
                   {"rotor_saturation", s.saturate_rotors},
                   {"saturated", run.saturated},
                   {"finite", run.finite},
+                  {"max_error_second_half", io::number_or_null(late_error)},
+                  {"max_tracking_error_m", s.max_tracking_error_m},
+                  {"followed", followed},
                   {"trace", "trajectories/" + name + ".csv"}};
+    if (tr == sim::Trajectory::kCircle) traj[name]["climb_rate_m_s"] = s.trajectory_options.circle_climb_rate_m_s;
+    if (!followed)
+      traj[name]["diagnosis"] = fmt::format(
+          "not followed: the largest error over the second half of the run is {:.4g} m (limit {:g} m){}{}",
+          late_error, s.max_tracking_error_m, run.saturated ? "; the rotors saturated" : "",
+          tr == sim::Trajectory::kCircle && s.trajectory_options.circle_climb_rate_m_s > 5.0
+              ? fmt::format("; the climb of {:g} m/s (eq. 4.1 as printed) is beyond what the hover loops can "
+                            "follow with saturated rotors",
+                            s.trajectory_options.circle_climb_rate_m_s)
+              : "");
   }
   R["trajectories"] = traj;
 

@@ -9,6 +9,9 @@
 namespace quadlab::studies {
 namespace {
 
+// Eq. 4.1 prints z = −20t for the circle; read as −0.2t (0.2 m/s, docs/thesis-slips.md).
+constexpr double kCircleClimbRate_m_s = 0.2;
+
 Vector positive_vector(const io::ConfigNode& n, const std::string& key, std::size_t size) {
   const io::ConfigNode v = n.at(key);
   const Vector x = v.as_vector(size);
@@ -54,11 +57,15 @@ Hover6dofStudy thesis_study() {
   s.xy.max_states << 100, 100, pi * 10 / 180, pi * 10 / 180, 1 * 0.01, 1 * 0.01;
   s.xy.max_inputs = Eigen::Vector2d(10, 10);
   s.rotor_limits = {0.0, 750.0};
+  s.altitude_redesign = {Eigen::Vector3d(1000, 1.0, 0.2), Vector::Constant(1, 10.0)};
+  s.xy_redesign = s.xy;
+  s.xy_redesign.max_states[4] = s.xy_redesign.max_states[5] = 0.05;
+  s.trajectory_options.circle_climb_rate_m_s = kCircleClimbRate_m_s;
   return s;
 }
 
 Hover6dofStudy load_hover_6dof(const io::ConfigNode& root) {
-  root.check_keys({"study", "description", "vehicle", "rotors", "loops", "simulation", "scenarios",
+  root.check_keys({"study", "description", "vehicle", "rotors", "loops", "redesign", "simulation", "scenarios",
                    "requirements", "cascade", "trajectories", "validity",
                    "uncertainty"});  // read by `quadlab montecarlo` (montecarlo/uncertainty.h)
   Hover6dofStudy s;
@@ -111,6 +118,13 @@ Hover6dofStudy load_hover_6dof(const io::ConfigNode& root) {
   s.attitude = load_bryson(loops, "attitude", 11, 3);
   s.altitude = load_bryson(loops, "altitude", 3, 1);
   s.xy = load_bryson(loops, "xy", 6, 2);
+  s.altitude_redesign = s.altitude;
+  s.xy_redesign = s.xy;
+  if (const auto rd = root.find("redesign")) {
+    rd->check_keys({"altitude", "xy"});
+    if (rd->has("altitude")) s.altitude_redesign = load_bryson(*rd, "altitude", 3, 1);
+    if (rd->has("xy")) s.xy_redesign = load_bryson(*rd, "xy", 6, 2);
+  }
 
   if (const auto sim = root.find("simulation")) {
     sim->check_keys({"dt_s"});
@@ -164,9 +178,10 @@ Hover6dofStudy load_hover_6dof(const io::ConfigNode& root) {
     if (s.cascade_bandwidth_ratio < 1.0) c->at("bandwidth_ratio").fail("must be ≥ 1 (outer loop slower than inner)");
   }
 
+  s.trajectory_options.circle_climb_rate_m_s = kCircleClimbRate_m_s;
   if (const auto t = root.find("trajectories")) {
     t->check_keys({"names", "circle_duration_s", "helix_duration_s", "complex_helix_duration_s",
-                   "circle_climb_rate_m_s", "saturate_rotors", "trace_every"});
+                   "circle_climb_rate_m_s", "saturate_rotors", "trace_every", "max_tracking_error_m"});
     if (const auto names = t->find("names")) {
       s.trajectories.clear();
       for (const auto& e : names->elements()) {
@@ -180,7 +195,8 @@ Hover6dofStudy load_hover_6dof(const io::ConfigNode& root) {
     s.trajectory_duration_s[0] = t->positive_quantity("circle_duration_s", "s", s.trajectory_duration_s[0]);
     s.trajectory_duration_s[1] = t->positive_quantity("helix_duration_s", "s", s.trajectory_duration_s[1]);
     s.trajectory_duration_s[2] = t->positive_quantity("complex_helix_duration_s", "s", s.trajectory_duration_s[2]);
-    s.trajectory_options.circle_climb_rate_m_s = t->number("circle_climb_rate_m_s", 20.0);
+    s.trajectory_options.circle_climb_rate_m_s = t->number("circle_climb_rate_m_s", kCircleClimbRate_m_s);
+    s.max_tracking_error_m = t->positive_quantity("max_tracking_error_m", "m", s.max_tracking_error_m);
     s.saturate_rotors = t->boolean("saturate_rotors", true);
     s.trace_every = t->integer("trace_every", 1, 1000000, 100);
   }

@@ -177,6 +177,40 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
     render(f, "cascade_poles", "Poles of the cascade with the thesis's XY gains and with the redesigned ones.");
   }
 
+  if (!d.cascade_x_steps.empty()) {
+    Figure f;
+    f.title = "Cascade step comparison (normalized by the step size)";
+    f.columns = 2;
+    f.width_px = 1200;
+    const auto subplot = [](const std::vector<HoverReportData::Comparison>& cs, const std::string& title,
+                            const std::string& ylabel) {
+      Subplot sp;
+      sp.title = title;
+      sp.xlabel = "t [s]";
+      sp.ylabel = ylabel;
+      const char* colors[] = {"#0072BD", "#A2142F", "#77AC30", "#D95319"};
+      const SeriesStyle styles[] = {SeriesStyle::kLine, SeriesStyle::kLine, SeriesStyle::kLine, SeriesStyle::kDashed};
+      double t_end = 0.0;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        if (cs[i].t_s.empty()) continue;
+        sp.series.emplace_back(cs[i].label, cs[i].t_s, cs[i].y, styles[i % 4], colors[i % 4]);
+        t_end = std::max(t_end, cs[i].t_s.back());
+      }
+      sp.series.emplace_back("reference", std::vector<double>{0.0, t_end}, std::vector<double>{1.0, 1.0},
+                             SeriesStyle::kDotted, "#000000");
+      sp.yrange = report::Range{-0.5, 2.5};
+      return sp;
+    };
+    f.subplots.push_back(subplot(d.cascade_x_steps, "x step: XY loop feeding the attitude references", "x / step [-]"));
+    if (!d.altitude_steps.empty())
+      f.subplots.push_back(subplot(d.altitude_steps, "z step: altitude loop", "z / step [-]"));
+    render(f, "cascade_steps",
+           "Cascade step comparison. Left: an x step through the thesis's XY loop with ideal (instantaneous) "
+           "attitude, through the thesis's loops fed in cascade (unstable: the curve stops where it leaves the "
+           "plot), and through the redesigned cascade on the linear and on the nonlinear plant. Right: a z step "
+           "with the thesis's altitude loop (6.78 % overshoot) and the redesigned one.");
+  }
+
   {
     Figure f;
     f.title = "Linearization validity: max |nonlinear − linear| of the normalized step";
@@ -214,6 +248,13 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
     r.warning("The thesis's loops in cascade are unstable: " + R["cascade"]["explanation"].get<std::string>() +
               ". x/y scenarios and trajectories use the redesigned XY loop.");
 
+  if (R.contains("trajectories"))
+    for (const auto& [name, j] : R["trajectories"].items())
+      if (j.contains("diagnosis")) r.warning("Trajectory " + name + " " + j["diagnosis"].get<std::string>() + ".");
+  if (R.contains("requirements_summary") && R["requirements_summary"].contains("redesigned") &&
+      !R["requirements_summary"]["redesigned"]["met"].get<bool>())
+    r.warning("The redesigned loops do not meet Table 3.1: see the requirements table.");
+
   r.heading("Step responses (Table 4.2)");
   {
     report::ResultTable t{"Step metrics of the linear loops against Table 4.2", {}};
@@ -234,16 +275,53 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
 
   r.heading("Requirements (Table 3.1)");
   {
-    report::Table t{"Overshoot and rise time against Table 3.1",
-                    {"channel", "plant", "overshoot [%]", "max [%]", "rise time [s]", "max [s]", "met"},
-                    {}};
-    for (const auto& q : R["requirements"]) {
-      const bool ok = q["overshoot_ok"].get<bool>() && q["rise_ok"].get<bool>();
-      t.rows.push_back({symbol(q["channel"].get<std::string>()), q["plant"].get<std::string>(), num(q["overshoot"], 2),
-                        num(q["max_overshoot"], 1), num(q["rise_time"], 3), num(q["max_rise_time"], 1),
-                        ok ? "✔ yes" : "✘ no"});
+    for (const char* design : {"thesis", "redesigned"}) {
+      report::Table t{std::string("Overshoot and rise time against Table 3.1: ") +
+                          (std::string(design) == "thesis" ? "the thesis's loops" : "the redesigned loops"),
+                      {"channel", "plant", "loop", "overshoot [%]", "max [%]", "rise time [s]", "max [s]", "met"},
+                      {}};
+      for (const auto& q : R["requirements"]) {
+        if (q.value("design", std::string("thesis")) != design) continue;
+        const bool ok = q["overshoot_ok"].get<bool>() && q["rise_ok"].get<bool>();
+        t.rows.push_back({symbol(q["channel"].get<std::string>()), q["plant"].get<std::string>(),
+                          q.value("loop", std::string()), q.contains("diverged") ? "diverged" : num(q["overshoot"], 2),
+                          num(q["max_overshoot"], 1), num(q["rise_time"], 3), num(q["max_rise_time"], 1),
+                          ok ? "✔ yes" : "✘ no"});
+      }
+      if (!t.rows.empty()) r.table(t);
     }
+  }
+  if (R.contains("redesign")) {
+    const Json& rd = R["redesign"];
+    r.heading("Redesign meeting Table 3.1", 3);
+    r.paragraph(rd["explanation"].get<std::string>());
+    const auto vec = [](const Json& v) {
+      std::string o;
+      for (const auto& x : v) o += (o.empty() ? "" : ", ") + fmt::format("{:.4g}", x.get<double>());
+      return "[" + o + "]";
+    };
+    report::Table t{"Redesigned loops (Bryson maxima in the state order of each loop)",
+                    {"loop", "Bryson maxima (states)", "overshoot [%]", "rise time 10–90 % [s]"},
+                    {}};
+    t.rows.push_back({"altitude (z vz dz)", vec(rd["altitude"]["max_states"]),
+                      num(rd["altitude"]["step"]["Overshoot"], 3), num(rd["altitude"]["step"]["RiseTime"], 3)});
+    if (rd["xy"]["step"].contains("x"))
+      t.rows.push_back({"XY (x y vx vy dx dy), bandwidth ratio " + num(rd["xy"]["bandwidth_ratio"], 1),
+                        vec(rd["xy"]["max_states"]), num(rd["xy"]["step"]["x"]["Overshoot"], 3),
+                        num(rd["xy"]["step"]["x"]["RiseTime"], 3)});
     r.table(t);
+    if (R.contains("cascade") && R["cascade"]["designed"].contains("ratio_sweep")) {
+      report::Table sw{"Cascade x step against the bandwidth ratio (linear): the ratio alone does not bring the "
+                       "overshoot under 5 %",
+                       {"bandwidth ratio", "XY maxima", "stable", "overshoot [%]", "rise time [s]", "meets Table 3.1"},
+                       {}};
+      for (const auto& q : R["cascade"]["designed"]["ratio_sweep"])
+        sw.rows.push_back({num(q["bandwidth_ratio"], 0), q["xy_maxima"].get<std::string>(), num(q["stable"]),
+                           q.contains("overshoot") ? num(q["overshoot"], 3) : "—",
+                           q.contains("rise_time") ? num(q["rise_time"], 3) : "—",
+                           q.contains("meets_table_3_1") ? num(q["meets_table_3_1"]) : "no"});
+      r.table(sw);
+    }
   }
 
   r.heading("Closed-loop poles");
@@ -283,18 +361,19 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
                             dz["stable"].get<bool>() ? "yes" : "no"));
   }
   for (std::size_t i = 0; i < figs.size(); ++i)
-    if (stems[i] == "cascade_poles") r.figure(figs[i].first, figs[i].second);
+    if (stems[i] == "cascade_poles" || stems[i] == "cascade_steps") r.figure(figs[i].first, figs[i].second);
 
   r.heading("Trajectories (eqs. 4.1–4.3)");
   {
     report::Table t{"Tracking error on the nonlinear plant (designed cascade)",
                     {"trajectory", "duration [s]", "rms x [m]", "rms y [m]", "rms z [m]", "max x [m]", "max y [m]",
-                     "max z [m]", "saturated"},
+                     "max z [m]", "saturated", "followed"},
                     {}};
     for (const auto& [name, j] : R["trajectories"].items())
       t.rows.push_back({name, num(j["duration_s"], 1), num(j["rms_error"]["x"]), num(j["rms_error"]["y"]),
                         num(j["rms_error"]["z"]), num(j["max_error"]["x"]), num(j["max_error"]["y"]),
-                        num(j["max_error"]["z"]), j["saturated"].get<bool>() ? "yes" : "no"});
+                        num(j["max_error"]["z"]), j["saturated"].get<bool>() ? "yes" : "no",
+                        j.value("followed", false) ? "✔ yes" : "✘ no"});
     r.table(t);
   }
   for (std::size_t i = 0; i < figs.size(); ++i)

@@ -66,13 +66,24 @@ struct Hover6dofStudy {
   sim::TrajectoryOptions trajectory_options;
   bool saturate_rotors = true;
   long trace_every = 100;  ///< record every N-th step of the trajectories in the CSV traces
+  /// A trajectory counts as followed when its largest tracking error on every axis stays below
+  /// this [m] and the state stays finite (`trajectories.max_tracking_error_m`). An infeasible
+  /// reference — eq. 4.1's printed 20 m/s climb — is reported as not followed.
+  double max_tracking_error_m = 1.0;
   // Validity sweep.
   std::vector<double> validity_angles_rad;
   std::vector<double> validity_positions_m;
+  /// Bryson maxima of the redesigned altitude loop (`redesign.altitude`, 3 states z vz dz, input
+  /// U1): the thesis's loop overshoots 6.78 % against Table 3.1's 5 %. Defaults to `altitude`.
+  BrysonSpec altitude_redesign;
+  /// Bryson maxima the cascade redesign starts from before scaling R by ρ (`redesign.xy`, 6 states
+  /// x y vx vy dx dy, inputs φ θ). Defaults to `xy`.
+  BrysonSpec xy_redesign;
 };
 
 /// The bundled study's settings without a file: Table 4.1 vehicle (script Iyy), the script's
-/// Bryson maxima, rotor limits [0, 750] rad/s (used by bench/hover_bench.cc).
+/// Bryson maxima, rotor limits [0, 750] rad/s (used by bench/hover_bench.cc), and the bundled
+/// redesign maxima (`altitude_redesign`, `xy_redesign`) and 0.2 m/s circle climb rate.
 Hover6dofStudy thesis_study();
 
 /// Reads and validates a study file (InputError with file:line:col and key; unknown keys are
@@ -90,15 +101,20 @@ struct HoverGains {
 /// One designed loop: gain, closed-loop poles, warnings (the attitude loop's non-stabilizable
 /// notice), and the closed loop from the references (into the integrator rows) to the outputs.
 struct LoopDesign {
-  Matrix K;
-  ComplexVector poles;
-  std::vector<std::string> warnings;
+  Matrix K;                           ///< u = −K·[x; d], nu × (nx + ny)
+  ComplexVector poles;                ///< closed-loop poles, sorted (lti::sorted_eigenvalues)
+  std::vector<std::string> warnings;  ///< e.g. the attitude loop's non-stabilizable notice
   lti::StateSpace closed_loop;  ///< inputs: references; outputs: controlled variables
 };
 struct ThesisLoops {
   LoopDesign attitude, altitude, xy;
   HoverGains gains() const { return {attitude.K, altitude.K, xy.K}; }
 };
+
+/// One LQR-with-integral loop on `plant` (design::lqi with design::bryson(b) weights; sizes of b
+/// as `plant`'s states + outputs and inputs) and its closed loop from the references (into the
+/// integrator rows) to the outputs. Throws NumericalError if the design fails.
+LoopDesign design_loop(const lti::StateSpace& plant, const BrysonSpec& b);
 
 /// Designs the three loops on the hover subsystems (models::hover_subsystems) with design::lqi
 /// and design::bryson. Throws NumericalError if a design fails.
@@ -182,6 +198,16 @@ struct HoverReportData {
     double max_error;   ///< normalized; may be +inf (diverged)
   };
   std::vector<ValidityPoint> validity;
+  /// One response of the cascade step comparison (figure cascade_steps).
+  struct Comparison {
+    std::string label;           ///< legend text (which loops, which plant)
+    std::vector<double> t_s, y;  ///< time [s]; response divided by the step size [-]
+  };
+  /// x step: the thesis XY loop with ideal attitude, the thesis loops in cascade (diverging; cut
+  /// where |x| leaves the plotted range), the redesigned cascade (linear and nonlinear plant).
+  std::vector<Comparison> cascade_x_steps;
+  /// z step: the thesis altitude loop and the redesigned one (linear).
+  std::vector<Comparison> altitude_steps;
 };
 
 /// Renders the study's figures (SVG + PNG + CSV under figures/) and report.html from

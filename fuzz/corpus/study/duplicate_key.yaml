@@ -1,0 +1,4 @@
+study: hover-6dof
+vehicle:
+  mass_kg: 1
+  mass_kg: 2

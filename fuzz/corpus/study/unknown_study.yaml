@@ -1,0 +1,1 @@
+study: rig-1dog

@@ -42,6 +42,14 @@ target_link_libraries(quadlab PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
 target_compile_definitions(quadlab PUBLIC QUADLAB_VERSION="${PROJECT_VERSION}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/quadlab/version.h @ONLY)
 target_include_directories(quadlab PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+# `git describe` at every build into generated/quadlab/git_version.h (rewritten only when it
+# changes), recorded in each study's results.json provenance (src/studies/registry.cc).
+add_custom_target(quadlab_git_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${PROJECT_BINARY_DIR}/generated/quadlab/git_version.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_describe.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/quadlab/git_version.h VERBATIM)
+add_dependencies(quadlab quadlab_git_version)
 
 # --- the command-line tool: every apps/quadlab/*.cc (commands register themselves) ----------
 file(GLOB QUADLAB_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/quadlab/*.cc)

@@ -8,6 +8,7 @@
 
 #include "quadlab/core/error.h"
 #include "quadlab/lti/analysis.h"
+#include "quadlab/lti/response.h"
 #include "quadlab/lti/step_info.h"
 
 namespace quadlab::studies {
@@ -119,6 +120,87 @@ TEST(Hover6dof, ClosedLoopNonlinearEqualsLinearAtSmallAmplitude) {
   EXPECT_NEAR(nl.states(models::kPhi, nl.t.size() - 1), 1e-4, 2e-6);
 }
 
+// Motor lag inside the closed hover loop (nonlinear plant, rotor speeds as states).
+HoverRun lag_run(double tau_s, double dt_s, long steps, const HoverReferences& r, const HoverGains& g) {
+  HoverLoopConfig cfg;
+  cfg.params = bundled().vehicle;
+  cfg.gains = g;
+  cfg.plant = PlantKind::kNonlinear;
+  cfg.dt_s = dt_s;
+  cfg.motor_lag.time_constant_s = tau_s;
+  return simulate_hover_loop(cfg, [r](double) { return r; }, steps, 10);
+}
+
+// τ → 0: the lagged loop converges to the loop without lag, at first order in τ (halving τ
+// halves the difference: the rotor speed trails its command by ≈ τ·Ω̇). RK4 needs τ ≳ dt/2.8,
+// hence dt = 1e-4 s and τ down to 2.5e-4 s.
+TEST(Hover6dof, MotorLagToZeroConvergesToNoLag) {
+  HoverReferences r;
+  r.phi = 0.01;
+  r.z = -0.01;
+  const long steps = 20000;  // 2 s
+  const HoverRun ref = lag_run(0.0, 1e-4, steps, r, loops().gains());
+  double e[3];
+  const double taus[3] = {1e-3, 5e-4, 2.5e-4};
+  for (int k = 0; k < 3; ++k) {
+    const HoverRun run = lag_run(taus[k], 1e-4, steps, r, loops().gains());
+    ASSERT_TRUE(run.finite);
+    e[k] = (run.states - ref.states).cwiseAbs().maxCoeff();
+  }
+  EXPECT_GT(e[0], 1e-7);  // the lag is really applied
+  EXPECT_NEAR(e[0] / e[1], 2.0, 0.2);
+  EXPECT_NEAR(e[1] / e[2], 2.0, 0.2);
+  // Richardson: the first-order term removed, the remainder is far below the difference itself.
+  const HoverRun a = lag_run(taus[1], 1e-4, steps, r, loops().gains());
+  const HoverRun b = lag_run(taus[2], 1e-4, steps, r, loops().gains());
+  const double extrapolated = (2.0 * b.states - a.states - ref.states).cwiseAbs().maxCoeff();
+  EXPECT_LT(extrapolated, 0.1 * e[2]);
+}
+
+// A known lag in the altitude loop: linearized, the thrust follows its command with the same
+// first-order lag (T = Kf ΣΩ², ΔṪ = 2 Kf Ω0 Σ ΔΩ̇ = (ΔT_cmd − ΔT)/τ), so the loop is the 4-state
+// system [z vz dz ΔT]. τ = 0.1 s lowers the smallest damping ratio from 0.564 to 0.239; the
+// simulated nonlinear loop (1 mm step, so second-order terms are ~1e-3 relative) follows that
+// prediction and not the loop without lag.
+TEST(Hover6dof, MotorLagInAltitudeLoopMatchesLinearPredictionAndLowersDamping) {
+  const double tau = 0.1, m = bundled().vehicle.mass_kg, amp = 1e-3;
+  const Matrix& K = loops().altitude.K;  // [z vz dz]
+  Matrix A = Matrix::Zero(4, 4);
+  A(0, 1) = 1.0;
+  A(1, 3) = -1.0 / m;  // z down: more thrust accelerates up
+  A(2, 0) = -1.0;
+  A.block(3, 0, 1, 3) = -K / tau;
+  A(3, 3) = -1.0 / tau;
+  Matrix B = Matrix::Zero(4, 1);
+  B(2, 0) = 1.0;
+  Matrix C = Matrix::Zero(1, 4);
+  C(0, 0) = 1.0;
+  const lti::StateSpace lagged(A, B, C, Matrix::Zero(1, 1));
+  const auto min_damping = [](const ComplexVector& p) {
+    double z = 1.0;
+    for (const Complex& s : p) z = std::min(z, -s.real() / std::abs(s));
+    return z;
+  };
+  const double zeta0 = min_damping(loops().altitude.poles), zeta = min_damping(lti::poles(lagged));
+  EXPECT_NEAR(zeta0, 0.5637, 1e-4);
+  EXPECT_NEAR(zeta, 0.2391, 1e-4);
+  EXPECT_LT(zeta, zeta0);
+
+  HoverReferences r;
+  r.z = amp;
+  const long steps = 60000;  // 6 s at 1e-4 s
+  const HoverRun lag = lag_run(tau, 1e-4, steps, r, loops().gains());
+  const HoverRun nolag = lag_run(0.0, 1e-4, steps, r, loops().gains());
+  const lti::TimeResponse pred = lti::step(lagged, 0, lag.t);
+  const lti::TimeResponse pred0 = lti::step(loops().altitude.closed_loop, 0, lag.t);
+  const Vector y = lag.states.row(models::kZ).transpose() / amp;
+  const Vector y0 = nolag.states.row(models::kZ).transpose() / amp;
+  // Sampled control (held 1e-4 s) and the second-order terms: 2e-3 of the step.
+  EXPECT_LT((y - pred.y.row(0).transpose()).cwiseAbs().maxCoeff(), 2e-3);
+  EXPECT_LT((y0 - pred0.y.row(0).transpose()).cwiseAbs().maxCoeff(), 2e-3);
+  EXPECT_GT((y - y0).cwiseAbs().maxCoeff(), 0.05);  // the lag visibly changes the response
+}
+
 TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
   const StudyOutput o = run_hover_6dof(io::ConfigNode::load_string(short_study(), "short.yaml"));
   const io::Json& r = o.results;
@@ -162,8 +244,12 @@ TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
   ASSERT_EQ(v.size(), 4u);
   EXPECT_LT(v[0]["max_error_normalized"].get<double>(), 0.01);
   EXPECT_GT(v[1]["max_error_normalized"].get<double>(), v[0]["max_error_normalized"].get<double>() * 10);
-  // 3 trajectory traces, 9 figures × (SVG, PNG, CSV), report.html.
-  EXPECT_EQ(o.files.size(), 3u + 27u + 1u);
+  // The bundled circle (0.2 m/s climb) is followed; redesign meets Table 3.1, the thesis does not.
+  EXPECT_TRUE(r["trajectories"]["circle"]["followed"].get<bool>());
+  EXPECT_FALSE(r["requirements_summary"]["thesis"]["met"].get<bool>());
+  EXPECT_TRUE(r["requirements_summary"]["redesigned"]["met"].get<bool>()) << r["requirements_summary"].dump();
+  // 3 trajectory traces, 10 figures × (SVG, PNG, CSV), report.html.
+  EXPECT_EQ(o.files.size(), 3u + 30u + 1u);
   std::size_t n_traces = 0, n_figures = 0, n_reports = 0;
   for (const auto& [name, content] : o.files) {
     EXPECT_FALSE(content.empty()) << name;
@@ -176,7 +262,7 @@ TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
     }
   }
   EXPECT_EQ(n_traces, 3u);
-  EXPECT_EQ(n_figures, 27u);
+  EXPECT_EQ(n_figures, 30u);
   EXPECT_EQ(n_reports, 1u);
 }
 

@@ -57,7 +57,7 @@ TEST(CliHover, RunsShortStudyAndWritesResults) {
   // Figures (SVG + PNG + CSV) and the self-contained report.
   for (const char* stem : {"step_responses", "pole_maps", "trajectory_circle", "trajectory_helix",
                            "trajectory_complex_helix", "ramp_responses", "sine_responses", "cascade_poles",
-                           "validity"})
+                           "cascade_steps", "validity"})
     EXPECT_EQ(figure_files_problem(std::filesystem::path(out) / "figures" / stem), "") << stem;
   std::ifstream h(out + "/report.html");
   ASSERT_TRUE(h.good());
@@ -70,6 +70,29 @@ TEST(CliHover, RunsShortStudyAndWritesResults) {
   EXPECT_NE(html.find("Requirements (Table 3.1)"), std::string::npos);
   EXPECT_NE(html.find("channels: [phi, x, z]"), std::string::npos) << "study file not echoed";
   EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_NE(html.find("figures/cascade_steps.png"), std::string::npos);
+  EXPECT_NE(html.find("Redesign meeting Table 3.1"), std::string::npos);
+}
+
+// Eq. 4.1 as printed (20 m/s climb): the run succeeds and says the circle is not followed.
+TEST(CliHover, PrintedCircleClimbIsReportedNotFollowed) {
+  auto e = kShort;
+  e.push_back({"circle_duration_s: 1", "circle_duration_s: 20"});
+  e.push_back({"circle_climb_rate_m_s: 0.2", "circle_climb_rate_m_s: 20"});
+  e.push_back({"names: [circle, helix, complex-helix]", "names: [circle]"});
+  const std::string out = temp_dir() + "/out";
+  const auto r = run_cli("run " + variant(e) + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream f(out + "/results.json");
+  const auto j = nlohmann::json::parse(f);
+  const auto& c = j["trajectories"]["circle"];
+  EXPECT_FALSE(c["followed"].get<bool>());
+  EXPECT_EQ(c["climb_rate_m_s"].get<double>(), 20.0);
+  EXPECT_NE(c["diagnosis"].get<std::string>().find("eq. 4.1 as printed"), std::string::npos) << c.dump();
+  std::ifstream h(out + "/report.html");
+  std::stringstream hs;
+  hs << h.rdbuf();
+  EXPECT_NE(hs.str().find("Trajectory circle not followed"), std::string::npos);
 }
 
 void expect_exit2(const std::vector<std::pair<std::string, std::string>>& edits, const std::string& needle) {

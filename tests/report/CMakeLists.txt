@@ -45,3 +45,45 @@ add_test(NAME report.browser.detects_broken_pages
                  "${bad}/empty_figure.html=draws nothing")
 set_tests_properties(report.browser.detects_broken_pages PROPERTIES
   SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)
+
+# The bundled hover-6dof study's own report (issue 6): a short run of examples/hover-6dof/study.yaml
+# (same vehicle, loops and figures; shorter horizons) generated into the build directory, an index
+# linking it, and both rendered in headless Chromium. The short study is written at configure time
+# from the bundled file, so it follows every change to it.
+set(QUADLAB_HOVER_STUDY ${PROJECT_SOURCE_DIR}/examples/hover-6dof/study.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADLAB_HOVER_STUDY})
+file(READ ${QUADLAB_HOVER_STUDY} hover_yaml)
+foreach(edit IN ITEMS "step_duration_s: 10|step_duration_s: 6" "ramp_duration_s: 20|ramp_duration_s: 13"
+                      "sine_periods: 20|sine_periods: 7" "circle_duration_s: 120|circle_duration_s: 20"
+                      "helix_duration_s: 120|helix_duration_s: 20" "complex_helix_duration_s: 250|complex_helix_duration_s: 40"
+                      "angles_deg: [1, 5, 10, 20, 30, 45, 60]|angles_deg: [1, 10, 30, 60]"
+                      "positions_m: [0.1, 0.5, 1, 2, 5, 10]|positions_m: [0.1, 1, 10]")
+  string(REPLACE "|" ";" pair "${edit}")
+  list(GET pair 0 from)
+  list(GET pair 1 to)
+  string(FIND "${hover_yaml}" "${from}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "tests/report: '${from}' not found in ${QUADLAB_HOVER_STUDY}")
+  endif()
+  string(REPLACE "${from}" "${to}" hover_yaml "${hover_yaml}")
+endforeach()
+set(QUADLAB_HOVER_REPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/hover_out)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hover-6dof-short.yaml "${hover_yaml}")
+
+add_test(NAME report.hover.generate
+         COMMAND $<TARGET_FILE:quadlab_cli> run ${CMAKE_CURRENT_BINARY_DIR}/hover-6dof-short.yaml
+                 --out ${QUADLAB_HOVER_REPORT_DIR}/hover-6dof)
+set_tests_properties(report.hover.generate PROPERTIES
+  FIXTURES_SETUP report_hover LABELS report TIMEOUT 120)
+add_test(NAME report.hover.index
+         COMMAND $<TARGET_FILE:quadlab_cli> report index --out ${QUADLAB_HOVER_REPORT_DIR})
+set_tests_properties(report.hover.index PROPERTIES
+  FIXTURES_REQUIRED report_hover FIXTURES_SETUP report_hover_index LABELS report
+  PASS_REGULAR_EXPRESSION "\"count\":1")
+# 10 figures: steps, pole maps, 3 trajectories, ramp, sine, cascade poles, cascade steps, validity.
+add_test(NAME report.browser.hover
+         COMMAND ${QUADLAB_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_browser_test.sh
+                 --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots --min-figures 10
+                 ${QUADLAB_HOVER_REPORT_DIR}/hover-6dof/report.html ${QUADLAB_HOVER_REPORT_DIR}/index.html)
+set_tests_properties(report.browser.hover PROPERTIES
+  FIXTURES_REQUIRED "report_hover;report_hover_index" SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)

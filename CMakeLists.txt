@@ -33,6 +33,11 @@ file(GLOB_RECURSE QUADLAB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.
 list(FILTER QUADLAB_SOURCES EXCLUDE REGEX ".*_test\\.cc$")
 add_library(quadlab STATIC ${QUADLAB_SOURCES})
 add_library(quadlab::quadlab ALIAS quadlab)
+# Position-independent so that the Python extension (python/) links this same archive instead of
+# compiling every source a second time; -fno-semantic-interposition lets the compiler inline and
+# call directly as it does for non-PIC code (Debian's executables are PIE anyway).
+set_target_properties(quadlab PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(quadlab PRIVATE -fno-semantic-interposition)
 target_include_directories(quadlab PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/embedded>

@@ -1,0 +1,2 @@
+- study: rig-1dof
+- study: hover-6dof

@@ -13,11 +13,15 @@
 namespace quadlab::montecarlo {
 namespace {
 
+// The example campaign's study part (everything before its uncertainty: section).
 std::string bundled_study() {
-  std::ifstream f(std::string(QUADLAB_SOURCE_DIR) + "/examples/hover-6dof/study.yaml");
+  std::ifstream f(std::string(QUADLAB_SOURCE_DIR) + "/examples/montecarlo/hover-6dof-campaign.yaml");
   std::stringstream ss;
   ss << f.rdbuf();
-  return ss.str();
+  const std::string s = ss.str();
+  const auto p = s.find("\nuncertainty:");
+  EXPECT_NE(p, std::string::npos);
+  return s.substr(0, p + 1);
 }
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
@@ -39,6 +43,7 @@ const char* kShort = R"(  parameters:
     thrust_offset_N: {dist: uniform, min: -0.03, max: 0.03}
   sensor_noise: {angle_rad: 0.001, position_m: 0.001}
   scenarios: {steps: [phi, z], step_duration_s: 1.5, tracking: none}
+  worst_case_metric: step_z.overshoot_percent
 )";
 
 TEST(McHover, NominalPlantReproducesTheStudySimulator) {
@@ -165,27 +170,33 @@ TEST(McHover, SummaryHasTheDistributionsAndTheWorstCase) {
   const auto rec = run_campaign(0, n, 2, [&](long i) { return run_hover_campaign(c, 3, i); });
   const CampaignDefinition def = hover_campaign_definition(c, "text", 3, n);
   const io::Json j = campaign_results(def, rec);
-  const auto& os = j["metrics"]["step_phi"]["overshoot_percent"];
+  // The φ step of the nonlinear plant does not overshoot within 1.5 s (0 % in every run); z does.
+  EXPECT_EQ(j["metrics"]["step_phi"]["overshoot_percent"]["max"].get<double>(), 0.0);
+  const auto& os = j["metrics"]["step_z"]["overshoot_percent"];
   EXPECT_EQ(os["count"], 6);
+  const std::size_t z_os = 4;  // step_phi's 4 metrics, then step_z.overshoot_percent
+  ASSERT_EQ(def.metrics[z_os].key(), "step_z.overshoot_percent");
   double mx = -1;
   long at = -1;
   for (const auto& r : rec)
-    if (*r.metrics[0] > mx) {
-      mx = *r.metrics[0];
+    if (*r.metrics[z_os] > mx) {
+      mx = *r.metrics[z_os];
       at = r.index;
     }
   EXPECT_EQ(os["max"].get<double>(), mx);
   EXPECT_EQ(os["max_run"].get<long>(), at);
+  EXPECT_LT(os["min"].get<double>(), mx);
   EXPECT_LE(os["p5"].get<double>(), os["p50"].get<double>());
   EXPECT_LE(os["p50"].get<double>(), os["p95"].get<double>());
   EXPECT_EQ(j["fraction_stable"].get<double>(), 1.0);
-  // Default worst-case metric without tracking: the first step's overshoot.
-  EXPECT_EQ(j["worst_case"]["metric"], "step_phi.overshoot_percent");
+  EXPECT_EQ(j["worst_case"]["metric"], "step_z.overshoot_percent");
   EXPECT_EQ(j["worst_case"]["run"].get<long>(), at);
   EXPECT_EQ(j["worst_case"]["parameters"]["mass_kg"].get<double>(), rec[at].parameters[0]);
   EXPECT_TRUE(j["influence"]["correlation"].contains("Ixx_kg_m2"));
   const auto figs = campaign_figures(def, rec);
-  ASSERT_EQ(figs.size(), 3u);
+  std::string names;
+  for (const auto& f : figs) names += f.first + " ";
+  ASSERT_EQ(figs.size(), 3u) << names;
   EXPECT_EQ(figs[0].first, "overshoot_histograms");
   EXPECT_EQ(figs[0].second.subplots.size(), 2u);
   for (const auto& f : figs) EXPECT_NO_THROW(report::validate_figure(f.second)) << f.first;

@@ -105,7 +105,7 @@ TEST(McUncertainty, BadInputNamesFileLineAndField) {
   EXPECT_NE(e.find("no scenario"), std::string::npos) << e;
   e = error_of("uncertainty:\n  sensor_noise: {angle_rad: 0.01}\n  scenarios: {steps: [phy]}\n");
   EXPECT_NE(e.find("did you mean 'phi'"), std::string::npos) << e;
-  e = error_of("uncertainty:\n  sensor_noise: {angle_rad: 0.01}\n  worst_case_metric: tracking_helix.rms\n");
+  e = error_of("uncertainty:\n  sensor_noise: {angle_rad: 0.01}\n  worst_case_metric: tracking_helix.rms_eror_m\n");
   EXPECT_NE(e.find("did you mean 'tracking_helix.rms_error_m'"), std::string::npos) << e;
 }
 

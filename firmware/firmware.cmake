@@ -65,4 +65,13 @@ if(QUADLAB_BUILD_TESTS AND TARGET quadlab_pil AND QUADLAB_AVR_GXX
     gtest_discover_tests(quadlab_pil_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES FIXTURES_REQUIRED quadlab_firmware LABELS firmware)
   endif()
+  # The CLI's PIL good run (tests/cli/firmware_cli_test.cc) needs the fixture's ELF: run it here
+  # with the ELF in the environment (its copy in the plain cli run skips).
+  if(TARGET quadlab_cli_tests)
+    add_test(NAME firmware_cli_pil
+             COMMAND ${CMAKE_COMMAND} -E env QUADLAB_PIL_ELF=${QUADLAB_FW_TEST_DIR}/build/quadlab_rig.elf
+                     $<TARGET_FILE:quadlab_cli_tests> --gtest_filter=CliPil.*)
+    set_tests_properties(firmware_cli_pil PROPERTIES FIXTURES_REQUIRED quadlab_firmware
+                         LABELS "firmware;cli")
+  endif()
 endif()

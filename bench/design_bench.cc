@@ -1,4 +1,6 @@
 // Benchmarks of the design module. Run: build/release/bench/design_bench
+// LQR/CARE baseline vs. new algorithm in one run:
+//   build/release/bench/design_bench --benchmark_filter='16x4' --benchmark_repetitions=5
 // The plant is the deterministic one of bench/compare_design.sh (which times Octave's lqr and
 // scipy's solve_continuous_are on the same matrices in the same run):
 //   A(i, j) = 0.5·sin(0.9·(i+1)(j+1) + 0.3·i), B(i, k) = cos(0.7·(i+1)(k+1) + 0.2·k)
@@ -28,8 +30,18 @@ Plant plant(int n, int m) {
   return p;
 }
 
-// The full user-facing call: validation, staircase controllability analysis, Schur CARE with
-// Newton refinement, gain, closed-loop poles and residual.
+// The previous CARE algorithm, kept callable as the baseline of the same run: ordered complex
+// Schur form of the Hamiltonian, Newton refinement down to rounding level (4ε).
+quadlab::design::RiccatiOptions baseline_riccati() {
+  quadlab::design::RiccatiOptions o;
+  o.care_method = quadlab::design::CareMethod::kSchur;
+  o.refinement_threshold = 0.0;
+  return o;
+}
+
+// The full user-facing call: validation, staircase controllability analysis, CARE (default:
+// sign function, refinement only above the residual threshold), gain, closed-loop poles and
+// residual.
 void BM_Lqr16x4(benchmark::State& state) {
   const Plant p = plant(16, 4);
   for (auto _ : state) {
@@ -39,7 +51,19 @@ void BM_Lqr16x4(benchmark::State& state) {
 }
 BENCHMARK(BM_Lqr16x4)->Unit(benchmark::kMicrosecond);
 
-// The Riccati solver alone (what scipy's solve_continuous_are does).
+// Same call with the baseline CARE algorithm.
+void BM_Lqr16x4_BaselineSchur(benchmark::State& state) {
+  const Plant p = plant(16, 4);
+  quadlab::design::LqrOptions o;
+  o.riccati = baseline_riccati();
+  for (auto _ : state) {
+    auto r = quadlab::design::lqr(p.A, p.B, p.Q, p.R, Matrix(0, 0), o);
+    benchmark::DoNotOptimize(r.K.data());
+  }
+}
+BENCHMARK(BM_Lqr16x4_BaselineSchur)->Unit(benchmark::kMicrosecond);
+
+// The Riccati solver alone (what scipy's solve_continuous_are does), default options.
 void BM_Care16x4(benchmark::State& state) {
   const Plant p = plant(16, 4);
   for (auto _ : state) {
@@ -48,6 +72,30 @@ void BM_Care16x4(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Care16x4)->Unit(benchmark::kMicrosecond);
+
+// The Riccati solver alone, baseline algorithm.
+void BM_Care16x4_BaselineSchur(benchmark::State& state) {
+  const Plant p = plant(16, 4);
+  const auto o = baseline_riccati();
+  for (auto _ : state) {
+    auto r = quadlab::design::solve_care(p.A, p.B, p.Q, p.R, Matrix(0, 0), o);
+    benchmark::DoNotOptimize(r.X.data());
+  }
+}
+BENCHMARK(BM_Care16x4_BaselineSchur)->Unit(benchmark::kMicrosecond);
+
+// Schur method with the default refinement threshold (isolates the algorithm from the skipped
+// refinement step).
+void BM_Care16x4_SchurThreshold(benchmark::State& state) {
+  const Plant p = plant(16, 4);
+  quadlab::design::RiccatiOptions o;
+  o.care_method = quadlab::design::CareMethod::kSchur;
+  for (auto _ : state) {
+    auto r = quadlab::design::solve_care(p.A, p.B, p.Q, p.R, Matrix(0, 0), o);
+    benchmark::DoNotOptimize(r.X.data());
+  }
+}
+BENCHMARK(BM_Care16x4_SchurThreshold)->Unit(benchmark::kMicrosecond);
 
 void BM_Dlqr16x4(benchmark::State& state) {
   Plant p = plant(16, 4);

@@ -101,29 +101,12 @@ double dare_residual(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const M
   return dare_relative(A, B, Q, R, r.N, X);
 }
 
-RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
-                           const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
-                           const Eigen::Ref<const Matrix>& N, const RiccatiOptions& o) {
-  const Reduced r = validate_and_reduce(A, B, Q, R, N, o);
-  const Index n = A.rows();
-  RiccatiSolution sol;
-  if (n == 0) {
-    sol.X = Matrix(0, 0);
-    sol.K = Matrix(B.cols(), 0);
-    return sol;
-  }
-  // Scaling: with α = sqrt(‖Q̄‖/‖G‖), Y = X/α solves the CARE with G·α and Q̄/α.
-  double alpha = 1.0;
-  if (o.scale) {
-    const double nq = r.Qbar.norm(), ng = r.G.norm();
-    if (nq > 0.0 && ng > 0.0) alpha = std::sqrt(nq / ng);
-  }
-  Matrix H(2 * n, 2 * n);
-  H.topLeftCorner(n, n) = r.Abar;
-  H.topRightCorner(n, n) = -alpha * r.G;
-  H.bottomLeftCorner(n, n) = -r.Qbar / alpha;
-  H.bottomRightCorner(n, n) = -r.Abar.transpose();
+namespace {
 
+// Laub's Schur method (the previous default, kept as RiccatiOptions::care_method = kSchur and as
+// the fallback of the sign method): ordered complex Schur form of the scaled Hamiltonian H,
+// Y = U₂₁U₁₁⁻¹. Throws NumericalError with the diagnosis when there is no stabilizing solution.
+Matrix care_schur(const Matrix& H, Index n) {
   const OrderedSchur s = ordered_complex_schur(H, [](Complex z) { return z.real() < 0.0; });
   // Eigenvalues on (or numerically on) the imaginary axis: no stabilizing solution.
   const double axis_tol = 1e-10 * H.norm();
@@ -151,46 +134,155 @@ RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<c
         lu.rcond()));
   }
   const ComplexMatrix Xc = lu.solve(U21.transpose()).transpose();
-  Matrix X = alpha * Xc.real();
-  X = (0.5 * (X + X.transpose())).eval();
+  return Xc.real();
+}
 
-  Matrix Res = care_residual_matrix(r, X);
-  double rel = care_relative(r, X, Res);
-  int kept = 0;
-  for (int step = 0; step < o.max_refinement_steps && rel > 4 * kEps; ++step) {
-    // Newton (Kleinman): (Ā − GX)ᵀΔ + Δ(Ā − GX) + Res(X) = 0.
-    const Matrix Acl = r.Abar - r.G * X;
-    Matrix Xn;
-    try {
-      Xn = X + solve_lyapunov(Acl, Res);
-    } catch (const NumericalError&) {
-      break;
+// Matrix sign function method (Roberts 1971; Byers 1987; Gardiner & Laub 1986): the Newton
+// iteration Zₖ₊₁ = (Zₖ/cₖ + cₖZₖ⁻¹)/2 from Z₀ = H converges quadratically to S = sign(H), whose
+// −1 eigenspace is the stable invariant subspace span[I; Y]. So (S + I)[I; Y] = 0, i.e.
+//   [S₁₂; S₂₂ + I]·Y = −[S₁₁ + I; S₂₁]   (2n×n, full column rank; solved by QR).
+// cₖ = |det Zₖ|^{1/2n} (determinant scaling) brings the eigenvalues' geometric mean to 1 and
+// cuts the iteration count; it is switched off once the iterates settle (it would disturb the
+// quadratic phase). Zₖ is Hamiltonian in exact arithmetic (the inverse of a Hamiltonian matrix is
+// Hamiltonian); its structure [E F; G −Eᵀ], F = Fᵀ, G = Gᵀ, is restored after every step.
+// Returns false — and the caller falls back to the Schur method, which diagnoses the problem —
+// when an iterate is numerically singular (an eigenvalue on or near the imaginary axis), the
+// iteration does not converge, or the extraction system is rank deficient.
+bool care_sign(const Matrix& H, Index n, Matrix& Y, int& iterations) {
+  const Index n2 = 2 * n;
+  Matrix Z = H, Zn(n2, n2), Zi(n2, n2);
+  Eigen::PartialPivLU<Matrix> lu(n2);
+  bool scaling = true, last = false;
+  constexpr int kMaxIterations = 100;
+  iterations = 0;
+  for (int k = 0; k < kMaxIterations; ++k) {
+    lu.compute(Z);
+    if (!(lu.rcond() > 1e-12)) return false;
+    Zi = lu.inverse();
+    double c = 1.0;
+    if (scaling) {
+      double logdet = 0.0;
+      const auto& LU = lu.matrixLU();
+      for (Index i = 0; i < n2; ++i) logdet += std::log(std::abs(LU(i, i)));
+      c = std::exp(logdet / static_cast<double>(n2));
+      if (!std::isfinite(c) || c <= 0.0) c = 1.0;
     }
-    const Matrix Resn = care_residual_matrix(r, Xn);
-    const double reln = care_relative(r, Xn, Resn);
-    if (!(reln < rel)) break;
-    X = Xn;
-    Res = Resn;
-    rel = reln;
-    ++kept;
+    Zn = (0.5 / c) * Z + (0.5 * c) * Zi;
+    // Hamiltonian structure.
+    const Matrix E = 0.5 * (Zn.topLeftCorner(n, n) - Zn.bottomRightCorner(n, n).transpose());
+    Zn.topLeftCorner(n, n) = E;
+    Zn.bottomRightCorner(n, n) = -E.transpose();
+    Zn.topRightCorner(n, n) =
+        (0.5 * (Zn.topRightCorner(n, n) + Zn.topRightCorner(n, n).transpose())).eval();
+    Zn.bottomLeftCorner(n, n) =
+        (0.5 * (Zn.bottomLeftCorner(n, n) + Zn.bottomLeftCorner(n, n).transpose())).eval();
+    if (!Zn.allFinite()) return false;
+    const double change = (Zn - Z).lpNorm<1>() / std::max(Zn.lpNorm<1>(), kEps);
+    Z.swap(Zn);
+    ++iterations;
+    if (last) break;
+    if (change < 1e-2) scaling = false;
+    // Quadratic phase: the error after this step is about change², so one more step reaches
+    // rounding level.
+    if (change <= 1e-8) last = true;
   }
-  sol.X = X;
-  sol.residual = rel;
-  sol.iterations = kept;
-  sol.K = r.Rllt.solve(B.transpose() * X + r.N.transpose());
-  sol.closed_loop_poles = lti::sorted_eigenvalues(A - B * sol.K);
-  if (!(rel <= o.max_residual)) {
-    throw NumericalError(fmt::format(
-        "the Riccati solution is not accurate: relative residual {:.3g} exceeds {:.3g}", rel,
-        o.max_residual));
+  if (!last) return false;
+  Matrix M(n2, n), rhs(n2, n);
+  M.topRows(n) = Z.topRightCorner(n, n);
+  M.bottomRows(n) = Z.bottomRightCorner(n, n);
+  M.bottomRows(n).diagonal().array() += 1.0;
+  rhs.topRows(n) = -Z.topLeftCorner(n, n);
+  rhs.topRows(n).diagonal().array() -= 1.0;
+  rhs.bottomRows(n) = -Z.bottomLeftCorner(n, n);
+  Eigen::ColPivHouseholderQR<Matrix> qr(M);
+  qr.setThreshold(1e3 * kEps * static_cast<double>(n2));
+  if (qr.rank() != n) return false;
+  Y = qr.solve(rhs);
+  return Y.allFinite();
+}
+
+}  // namespace
+
+RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                           const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                           const Eigen::Ref<const Matrix>& N, const RiccatiOptions& o) {
+  const Reduced r = validate_and_reduce(A, B, Q, R, N, o);
+  const Index n = A.rows();
+  RiccatiSolution sol;
+  if (n == 0) {
+    sol.X = Matrix(0, 0);
+    sol.K = Matrix(B.cols(), 0);
+    return sol;
   }
-  for (Index i = 0; i < n; ++i) {
-    if (!(sol.closed_loop_poles(i).real() < 0.0)) {
-      throw NumericalError(fmt::format(
-          "the Riccati solution is not stabilizing: A − BK has the eigenvalue {}",
-          detail::complex_str(sol.closed_loop_poles(i))));
+  // Scaling: with α = sqrt(‖Q̄‖/‖G‖), Y = X/α solves the CARE with G·α and Q̄/α.
+  double alpha = 1.0;
+  if (o.scale) {
+    const double nq = r.Qbar.norm(), ng = r.G.norm();
+    if (nq > 0.0 && ng > 0.0) alpha = std::sqrt(nq / ng);
+  }
+  Matrix H(2 * n, 2 * n);
+  H.topLeftCorner(n, n) = r.Abar;
+  H.topRightCorner(n, n) = -alpha * r.G;
+  H.bottomLeftCorner(n, n) = -r.Qbar / alpha;
+  H.bottomRightCorner(n, n) = -r.Abar.transpose();
+
+  const double refine_above = std::max(4 * kEps, o.refinement_threshold);
+  // Newton refinement, residual, gain and poles. Returns an empty string when X passes the
+  // checks, otherwise the reason (the caller throws it, or falls back to the Schur method).
+  const auto finish = [&](Matrix X) -> std::string {
+    X = (0.5 * (X + X.transpose())).eval();
+    Matrix Res = care_residual_matrix(r, X);
+    double rel = care_relative(r, X, Res);
+    int kept = 0;
+    for (int step = 0; step < o.max_refinement_steps && rel > refine_above; ++step) {
+      // Newton (Kleinman): (Ā − GX)ᵀΔ + Δ(Ā − GX) + Res(X) = 0.
+      const Matrix Acl = r.Abar - r.G * X;
+      Matrix Xn;
+      try {
+        Xn = X + solve_lyapunov(Acl, Res);
+      } catch (const NumericalError&) {
+        break;
+      }
+      const Matrix Resn = care_residual_matrix(r, Xn);
+      const double reln = care_relative(r, Xn, Resn);
+      if (!(reln < rel)) break;
+      X = Xn;
+      Res = Resn;
+      rel = reln;
+      ++kept;
     }
+    sol.X = X;
+    sol.residual = rel;
+    sol.iterations = kept;
+    sol.K = r.Rllt.solve(B.transpose() * X + r.N.transpose());
+    sol.closed_loop_poles = lti::sorted_eigenvalues(A - B * sol.K);
+    if (!(rel <= o.max_residual)) {
+      return fmt::format(
+          "the Riccati solution is not accurate: relative residual {:.3g} exceeds {:.3g}", rel,
+          o.max_residual);
+    }
+    for (Index i = 0; i < n; ++i) {
+      if (!(sol.closed_loop_poles(i).real() < 0.0)) {
+        return fmt::format("the Riccati solution is not stabilizing: A − BK has the eigenvalue {}",
+                           detail::complex_str(sol.closed_loop_poles(i)));
+      }
+    }
+    return {};
+  };
+
+  if (o.care_method == CareMethod::kSignFunction) {
+    Matrix Y;
+    int sign_steps = 0;
+    if (care_sign(H, n, Y, sign_steps) && finish(alpha * Y).empty()) {
+      sol.method = CareMethod::kSignFunction;
+      sol.sign_iterations = sign_steps;
+      return sol;
+    }
+    sol = RiccatiSolution{};  // fall back to the Schur method, which diagnoses the failure
   }
+  sol.method = CareMethod::kSchur;
+  const std::string failure = finish(alpha * care_schur(H, n));
+  if (!failure.empty()) throw NumericalError(failure);
   return sol;
 }
 

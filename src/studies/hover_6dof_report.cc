@@ -387,7 +387,9 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
   info.date = report::utc_timestamp();
   info.versions = report::default_versions();
   info.command = "quadlab run " + root.source();
-  info.study_name = root.source();
+  // The file name only: a long path is one unbreakable word that widens a narrow page (the
+  // full path is in the command above).
+  info.study_name = fs::path(root.source()).filename().string();
   info.study_text = slurp(root.source());
   r.run_info(info);  // no seed: the study is deterministic
 

@@ -84,6 +84,11 @@ set_tests_properties(report.hover.index PROPERTIES
 add_test(NAME report.browser.hover
          COMMAND ${QUADLAB_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_browser_test.sh
                  --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots --min-figures 10
-                 ${QUADLAB_HOVER_REPORT_DIR}/hover-6dof/report.html ${QUADLAB_HOVER_REPORT_DIR}/index.html)
+                 ${QUADLAB_HOVER_REPORT_DIR}/hover-6dof/report.html)
 set_tests_properties(report.browser.hover PROPERTIES
-  FIXTURES_REQUIRED "report_hover;report_hover_index" SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)
+  FIXTURES_REQUIRED "report_hover" SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)
+add_test(NAME report.browser.hover_index
+         COMMAND ${QUADLAB_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_browser_test.sh
+                 --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots ${QUADLAB_HOVER_REPORT_DIR}/index.html)
+set_tests_properties(report.browser.hover_index PROPERTIES
+  FIXTURES_REQUIRED "report_hover_index" SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)

@@ -40,7 +40,15 @@ StudyCheck check_rig_1dof(const io::ConfigNode& root) {
   StudyCheck c;
   c.study = "rig-1dof";
   c.data_files = {{"motors.motor4.data", s.motor4.file}, {"motors.motor2.data", s.motor2.file}};
-  if (s.log) c.data_files.emplace_back("validation.log", s.log->file);
+  if (s.log) {
+    // The log's contents are checked when the study runs (columns, time, gaps); here only that
+    // it can be read, so that `check` does not pass a study whose run must fail at its last step.
+    std::ifstream log(s.log->file, std::ios::binary);
+    if (!log) {
+      throw InputError(fmt::format("{}: validation.log: cannot open '{}'", s.log->where, s.log->file));
+    }
+    c.data_files.emplace_back("validation.log", s.log->file);
+  }
   // The IMU noise generator of the simulations (models::Mpu6050, std::mt19937).
   c.seeds["simulation.imu.seed"] = s.imu.seed;
   return c;

@@ -37,6 +37,13 @@ echo "quadlab: hover-6dof study (thesis 001)"
 "$bin" run "$here/examples/hover-6dof/study.yaml" --out "$out/hover-6dof" > /dev/null
 echo "  wrote $out/hover-6dof/results.json, report.html, figures/"
 
+# Monte Carlo robustness (issue 8): 200 runs of the hover-6dof campaign, both cores (a few
+# seconds on a quiet 2-core machine; docs/montecarlo.md).
+echo "quadlab: hover-6dof Monte Carlo campaign (200 runs)"
+"$bin" montecarlo "$here/examples/montecarlo/hover-6dof-campaign.yaml" --runs 200 --seed 1 \
+  --out "$out/montecarlo" > /dev/null
+echo "  wrote $out/montecarlo/results.json, runs.json, figures/"
+
 # Last: the index page linking every OUT/*/report.html written above (report_commands.cc).
 echo "quadlab: report index"
 "$bin" report index --out "$out" > /dev/null

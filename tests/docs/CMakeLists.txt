@@ -1,6 +1,7 @@
 # API-reference check (issue 10, "docs build without warnings"): runs docs/doxygen_check.sh, the
 # script behind `make docs`, into this build directory, so that an undocumented public member or
-# a bad Doxygen command fails `make test`. About 1 s (Doxygen over include/, HTML only).
+# a bad Doxygen command fails `make test`. About 1 s of CPU (Doxygen over include/ and docs/,
+# HTML only); 14 s of wall time on the loaded shared machine, hence the generous timeout.
 #
 # QUADLAB_DOCS_CHECK_ONLY lists the paths (relative to the source root) whose warnings fail the
 # test; warnings elsewhere are printed but do not fail it. Headers still being documented by
@@ -21,7 +22,7 @@ if(QUADLAB_DOXYGEN)
   add_test(NAME docs.doxygen_warnings
            COMMAND bash ${PROJECT_SOURCE_DIR}/docs/doxygen_check.sh ${CMAKE_CURRENT_BINARY_DIR}/api
                    ${only_args})
-  set_tests_properties(docs.doxygen_warnings PROPERTIES LABELS docs TIMEOUT 60
+  set_tests_properties(docs.doxygen_warnings PROPERTIES LABELS docs TIMEOUT 120
                        ENVIRONMENT "DOXYGEN=${QUADLAB_DOXYGEN}")
 else()
   # Visible as "skipped" rather than silently absent (scripts/install-deps.sh installs doxygen).

@@ -74,8 +74,9 @@ TEST(Pil, TimingAndBudgets) {
   const auto& rep = r.report;
   EXPECT_NEAR(rep.loop_period_s, 0.01, 1e-6);
   EXPECT_LT(rep.loop_jitter_s, 20e-6);
-  // Cycle budget of the control step. Issue target: ≤ 4000 cycles, not met; measured 5001 mean /
-  // 5461 max (docs/PERFORMANCE.md) — this guards against regressions until the target is met.
+  // Cycle budget of the control step. Issue target: ≤ 4000 cycles, not met; measured 5025 mean /
+  // 5483 max with this design's six-decimal gains (general two-row law; 4771 / 5176 with exactly
+  // proportional rows, docs/PERFORMANCE.md) — this guards against regressions.
   EXPECT_LT(rep.cycles_per_step_mean, 5300.0);
   EXPECT_LT(rep.cycles_per_step_max, 5800.0);
   EXPECT_LE(rep.flash_bytes, 16u * 1024u);

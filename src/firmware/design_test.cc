@@ -117,22 +117,15 @@ TEST(Sil, FloatLawTracksTheDoubleReferenceOverTheSchedule) {
 
 namespace {
 
-// The rig study computes the gains; the firmware takes them from there (SPEC.md: K =
-// [1.796473 0.183891; −2.084943 −0.213420] µs/° for Ts = 0.3 s, Mp = 1 %, printed to 6 decimals,
-// hence the 1e-6 tolerance), with the study's 10 ms loop and limits.
-TEST(FirmwareInputs, TakesTheGainsFromTheRigStudy) {
-  const auto in = quadlab::firmware::load_inputs(std::string(QUADLAB_SOURCE_DIR) +
-                                                 "/examples/rig-1dof/study.yaml");
-  const double r = std::numbers::pi / 180.0;  // per rad → per degree
-  EXPECT_NEAR(in.design.K(0, 0) * r, 1.796473, 1e-6);
-  EXPECT_NEAR(in.design.K(0, 1) * r, 0.183891, 1e-6);
-  EXPECT_NEAR(in.design.K(1, 0) * r, -2.084943, 1e-6);
-  EXPECT_NEAR(in.design.K(1, 1) * r, -0.213420, 1e-6);
-  EXPECT_NEAR(in.design.k_ref[0] * r, 1.796473, 1e-6);
-  EXPECT_EQ(in.design.sample_time_s, 0.01);
-  EXPECT_EQ(in.design.min_us, 1200.0);
-  EXPECT_EQ(in.design.max_us, 1400.0);
-  ASSERT_TRUE(in.plant);
+// A study file is read by the study; firmware::load_inputs takes plain design files only (the CLI
+// passes a study's design in: rig_study_test.cc).
+TEST(FirmwareInputs, AStudyFileIsNotADesignFile) {
+  try {
+    quadlab::firmware::load_inputs(std::string(QUADLAB_SOURCE_DIR) + "/examples/rig-1dof/study.yaml");
+    FAIL() << "expected InputError";
+  } catch (const quadlab::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("study"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,230 @@
+// Outputs and reproducibility of `quadlab run` (issue 9), through the real binary:
+//  * results.json carries a `provenance` object (version, SHA-256 of the study and data files,
+//    seeds, platform) and two runs of the same study give byte-identical results.json;
+//  * a failing run (bad file, or a failure only found while the study runs) leaves the previous
+//    run's outputs exactly as they were and says so;
+//  * an output that would overwrite an input (the study file, a data file) is refused, exit 2;
+//  * `quadlab check` validates without running.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "cli/cli_runner.h"
+
+namespace quadlab::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+void replace_once(std::string& s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  ASSERT_NE(p, std::string::npos) << "test setup: '" << from << "' not found";
+  s.replace(p, from.size(), to);
+}
+
+// Every regular file below `dir` (relative path → bytes).
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  }
+  return files;
+}
+
+// The SHA-256 of a file by an independent implementation (coreutils sha256sum).
+std::string sha256sum(const fs::path& file) {
+  const std::string cmd = "sha256sum '" + file.string() + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return "";
+  char buf[65] = {};
+  const std::size_t n = std::fread(buf, 1, 64, p);
+  pclose(p);
+  return std::string(buf, n);
+}
+
+// The bundled rig study with its data files in a fresh directory, shortened (3 s scenario, 1 s
+// comparison, no validation log) so that a run takes seconds; `edits` are applied to the text.
+using Edits = std::vector<std::pair<std::string, std::string>>;
+
+struct RigStudy {
+  fs::path dir, study;
+  explicit RigStudy(const Edits& edits = {},
+                    const std::string& study_name = "study.yaml") {
+    dir = temp_dir();
+    for (const char* f : {"thrust_motor4.csv", "thrust_motor2.csv"}) {
+      fs::copy_file(source_path(std::string("examples/rig-1dof/") + f), dir / f);
+    }
+    std::string y = slurp(source_path("examples/rig-1dof/study.yaml"));
+    replace_once(y, "      duration_s: 60", "      duration_s: 3");
+    replace_once(y, "      duration_s: 12", "      duration_s: 3");
+    replace_once(y, "  duration_s: 5             # simulated after the step", "  duration_s: 1");
+    y = y.substr(0, y.find("validation:"));
+    for (const auto& [a, b] : edits) replace_once(y, a, b);
+    study = dir / study_name;
+    spit(study, y);
+  }
+  CliResult run(const fs::path& out) const {
+    return run_cli("run '" + study.string() + "' --out '" + out.string() + "'");
+  }
+};
+
+TEST(CliRobust, ResultsRecordProvenanceAndTwoRunsAreByteIdentical) {
+  const RigStudy s;
+  const fs::path out1 = fs::path(temp_dir()) / "a", out2 = fs::path(temp_dir()) / "b";
+  const auto r1 = s.run(out1);
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a clock would now differ
+  const auto r2 = s.run(out2);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  const std::string a = slurp(out1 / "results.json"), b = slurp(out2 / "results.json");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "results.json differs between two runs of the same study";
+
+  const auto p = nlohmann::json::parse(a).at("provenance");
+  EXPECT_EQ(p.at("quadlab_version").get<std::string>().empty(), false);
+  EXPECT_TRUE(p.contains("git_describe"));
+  EXPECT_EQ(p.at("study").at("file"), s.study.string());
+  EXPECT_EQ(p.at("study").at("sha256"), sha256sum(s.study));
+  ASSERT_EQ(p.at("data_files").size(), 2u);
+  EXPECT_EQ(p["data_files"][0]["field"], "motors.motor4.data");
+  EXPECT_EQ(p["data_files"][0]["file"], "thrust_motor4.csv");
+  EXPECT_EQ(p["data_files"][0]["sha256"], sha256sum(s.dir / "thrust_motor4.csv"));
+  EXPECT_EQ(p["data_files"][1]["sha256"], sha256sum(s.dir / "thrust_motor2.csv"));
+  EXPECT_EQ(p.at("seeds").at("simulation.imu.seed"), 1);
+  for (const char* k : {"compiler", "os", "arch", "build"}) {
+    EXPECT_FALSE(p.at("platform").at(k).get<std::string>().empty()) << k;
+  }
+  // Nothing that changes between runs: no output directory, no time of day.
+  EXPECT_EQ(a.find(out1.string()), std::string::npos);
+  for (const char* k : {"date", "time", "timestamp", "wall_clock"}) EXPECT_FALSE(p.contains(k)) << k;
+
+  // A changed seed is recorded (and changes the study's hash).
+  const RigStudy s2(Edits{{"    seed: 1", "    seed: 42"}});
+  const fs::path out3 = fs::path(temp_dir()) / "c";
+  const auto r3 = s2.run(out3);
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  const auto p3 = nlohmann::json::parse(slurp(out3 / "results.json")).at("provenance");
+  EXPECT_EQ(p3.at("seeds").at("simulation.imu.seed"), 42);
+  EXPECT_NE(p3.at("study").at("sha256"), p.at("study").at("sha256"));
+}
+
+TEST(CliRobust, FailedRunLeavesThePreviousOutputsIntactAndSaysSo) {
+  const RigStudy good;
+  const fs::path out = fs::path(temp_dir()) / "out";
+  const auto r = good.run(out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto before = snapshot(out);
+  ASSERT_GT(before.size(), 5u);
+
+  // Invalid file: refused while loading.
+  const RigStudy bad_file(Edits{{"settling_time_s: 0.3", "settling_time_s: -0.3"}});
+  const auto b1 = bad_file.run(out);
+  EXPECT_EQ(b1.exit_code, 2) << b1.err;
+  EXPECT_NE(b1.err.find("design.settling_time_s must be a positive number"), std::string::npos) << b1.err;
+  EXPECT_NE(b1.err.find("the previous outputs in " + out.string() + " are unchanged"), std::string::npos)
+      << b1.err;
+  EXPECT_EQ(snapshot(out), before);
+
+  // Well-formed file whose problem shows only while the study runs (indefinite LQR weight).
+  const RigStudy bad_run(Edits{{"R: [0.0001, 0.0001]     #", "R: [0.0001, -0.0001]    #"}});
+  const auto b2 = bad_run.run(out);
+  EXPECT_EQ(b2.exit_code, 2) << b2.err;
+  EXPECT_NE(b2.err.find("the previous outputs in " + out.string() + " are unchanged"), std::string::npos)
+      << b2.err;
+  EXPECT_EQ(snapshot(out), before);
+  // No staging or temporary files left behind.
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_NE(e.path().filename().string().rfind(".quadlab-staging", 0), 0u) << e.path();
+  }
+}
+
+TEST(CliRobust, OutputThatWouldOverwriteAnInputIsRefused) {
+  // The study file itself is DIR/results.json and --out is DIR: refused before running.
+  {
+    const RigStudy s(Edits{}, "results.json");
+    const std::string text = slurp(s.study);
+    const auto r = s.run(s.dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("refusing to write this output: it is the input file"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(s.study), text);
+    EXPECT_FALSE(fs::exists(s.dir / "simulations"));
+  }
+  // A data file has the name of one of the study's outputs under --out (the study's own
+  // directory): refused, no output written, the data file unchanged.
+  {
+    RigStudy s(Edits{{"data: thrust_motor4.csv", "data: simulations/step_25deg.csv"}});
+    fs::create_directories(s.dir / "simulations");
+    fs::rename(s.dir / "thrust_motor4.csv", s.dir / "simulations/step_25deg.csv");
+    const std::string data = slurp(s.dir / "simulations/step_25deg.csv");
+    const auto r = s.run(s.dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("simulations/step_25deg.csv: refusing to write this output"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(slurp(s.dir / "simulations/step_25deg.csv"), data);
+    EXPECT_FALSE(fs::exists(s.dir / "results.json"));
+  }
+  // The same through a different spelling of the directory ("sub/.."): still the same file.
+  {
+    const RigStudy s(Edits{}, "results.json");
+    fs::create_directories(s.dir / "sub");
+    const auto r = s.run(s.dir / "sub" / "..");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("refusing to write"), std::string::npos) << r.err;
+  }
+  // `quadlab rig-log --out` naming the study file or a thrust data file.
+  {
+    const RigStudy s;
+    const std::string text = slurp(s.study);
+    const auto r = run_cli("rig-log '" + s.study.string() + "' --out '" + s.study.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("refusing to write"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(s.study), text);
+    const auto r2 = run_cli("rig-log '" + s.study.string() + "' --out '" + (s.dir / "thrust_motor2.csv").string() + "'");
+    EXPECT_EQ(r2.exit_code, 2) << r2.err;
+  }
+  // --out naming an existing file is an error, not a crash.
+  {
+    const RigStudy s;
+    const auto r = s.run(s.dir / "thrust_motor4.csv");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("the output directory is an existing file"), std::string::npos) << r.err;
+  }
+}
+
+TEST(CliRobust, CheckValidatesWithoutRunning) {
+  const RigStudy s;
+  const auto r = run_cli("check '" + s.study.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j["study"], "rig-1dof");
+  EXPECT_EQ(j["valid"], true);
+  EXPECT_EQ(j["seeds"]["simulation.imu.seed"], 1);
+  ASSERT_EQ(j["data_files"].size(), 2u);
+  EXPECT_EQ(fs::path(j["data_files"][1]["file"].get<std::string>()).filename().string(), "thrust_motor2.csv");
+  const auto h = run_cli("check " + source_path("examples/hover-6dof/study.yaml"));
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  EXPECT_EQ(h.json()["study"], "hover-6dof");
+  EXPECT_TRUE(h.json()["seeds"].empty());
+}
+
+}  // namespace
+}  // namespace quadlab::testing

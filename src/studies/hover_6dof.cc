@@ -813,8 +813,8 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
           "not followed: the largest error over the second half of the run is {:.4g} m (limit {:g} m){}{}",
           late_error, s.max_tracking_error_m, run.saturated ? "; the rotors saturated" : "",
           tr == sim::Trajectory::kCircle && s.trajectory_options.circle_climb_rate_m_s > 5.0
-              ? fmt::format("; the climb of {:g} m/s (eq. 4.1 as printed) is beyond what the hover loops can "
-                            "follow with saturated rotors",
+              ? fmt::format("; eq. 4.1 as printed climbs at {:g} m/s, and the altitude loop trails a ramp by "
+                            "its ramp lag (Table 4.3) times the climb rate",
                             s.trajectory_options.circle_climb_rate_m_s)
               : "");
   }

@@ -74,6 +74,21 @@ TEST(CliHover, RunsShortStudyAndWritesResults) {
   EXPECT_NE(html.find("Redesign meeting Table 3.1"), std::string::npos);
 }
 
+// The bundled circle (0.2 m/s climb) is followed over 20 s (error over the last 10 s < 1 m).
+TEST(CliHover, BundledCircleIsFollowed) {
+  auto e = kShort;
+  e.push_back({"circle_duration_s: 1", "circle_duration_s: 20"});
+  e.push_back({"names: [circle, helix, complex-helix]", "names: [circle]"});
+  const std::string out = temp_dir() + "/out";
+  const auto r = run_cli("run " + variant(e) + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream f(out + "/results.json");
+  const auto c = nlohmann::json::parse(f)["trajectories"]["circle"];
+  EXPECT_TRUE(c["followed"].get<bool>()) << c.dump();
+  EXPECT_LT(c["max_error_second_half"].get<double>(), 0.5) << c.dump();
+  EXPECT_FALSE(c.contains("diagnosis"));
+}
+
 // Eq. 4.1 as printed (20 m/s climb): the run succeeds and says the circle is not followed.
 TEST(CliHover, PrintedCircleClimbIsReportedNotFollowed) {
   auto e = kShort;

@@ -71,12 +71,13 @@ LoadedInputs load_inputs(const std::string& path, const std::string& law, const 
   return r;
 }
 
-void add_study_options(CLI::App* cmd, std::string& law, std::string& plant) {
+void add_study_options(CLI::App* cmd, std::string& law, std::string* plant) {
   cmd->add_option("--law", law,
                   "For a rig study: the law to run (pole_placement = the study's design, default; "
                   "pole_placement_physical; lqi)")
       ->check(CLI::IsMember({"pole_placement", "pole_placement_physical", "lqi"}));
-  cmd->add_option("--plant", plant,
+  if (!plant) return;  // generating a sketch needs no plant
+  cmd->add_option("--plant", *plant,
                   "For a rig study: the plant of the SIL/PIL loop (nonlinear = the study's rig "
                   "model, default; linear = eq. 3.8 as published)")
       ->check(CLI::IsMember({"nonlinear", "linear"}));
@@ -111,7 +112,7 @@ void register_firmware(CLI::App& app, GlobalOptions&) {
                   "embedded law and a generated gains header");
   fw->add_option("design", design_file, "Firmware design file (YAML: design, plant)")->required();
   fw->add_option("--out", out_dir, "Sketch directory to write")->required();
-  add_study_options(fw, fw_law, fw_plant);
+  add_study_options(fw, fw_law, nullptr);
   set_action(fw, [] {
     const auto loaded = load_inputs(design_file, fw_law, fw_plant);
     const auto& in = loaded.in;
@@ -144,7 +145,7 @@ void register_firmware(CLI::App& app, GlobalOptions&) {
                   "Simulated seconds after arming (default: to the end of the schedule)");
   pil->add_option("--out", pil_out, "Directory for pil.json, pil_serial.log, pil_response.tsv "
                                     "(default: beside the ELF)");
-  add_study_options(pil, pil_law, pil_plant);
+  add_study_options(pil, pil_law, &pil_plant);
   set_action(pil, [] {
     const auto loaded = load_inputs(pil_design, pil_law, pil_plant);
     const auto& in = loaded.in;

@@ -50,10 +50,13 @@ void register_bench(CLI::App& app, GlobalOptions&) {
       opt.steps = steps;
       sim::HoverLqiBatchResult out;
       engine.run(trajectories, opt, out);  // warm-up, and the answer
-      const sim::LoopState single = simulator.run();
+      // Each lane must equal the batch kernel run alone, bit for bit, and the single engine to rounding.
+      const sim::LoopState alone = sim::detail::hover_lqi_run_single(
+          engine.controller(), engine.uses_block_gain(), w.params, sim::LoopState::Zero(), 0, steps);
       for (const sim::LoopState& s : out.final_state) {
-        if (s != single) throw NumericalError("a batch trajectory differs from the single-trajectory run");
+        if (s != alone) throw NumericalError("a batch trajectory differs from the same trajectory run alone");
       }
+      const double vs_single = (out.final_state.front() - simulator.run()).cwiseAbs().maxCoeff();
       long repeats = 0;
       const auto t0 = Clock::now();
       double elapsed = 0.0;
@@ -73,7 +76,7 @@ void register_bench(CLI::App& app, GlobalOptions&) {
                   {"lanes", sim::HoverLqiBatchSimulator::lanes()},
                   {"isa", sim::HoverLqiBatchSimulator::isa()},
                   {"block_gain", engine.uses_block_gain()},
-                  {"equal_to_single_run", true}};
+                  {"max_abs_diff_vs_single_engine", vs_single}};
     }
     sim::LoopState final_state = simulator.run();  // first run: the answer (and a warm-up)
     long repeats = 0;

@@ -1,13 +1,16 @@
-// The closed-loop kernel shared by the single-trajectory engine (HoverLqiSimulator, small-angle
-// kinematics) and the batch engine (sim/hover_lqi_batch.h).
+// The batch engine's closed-loop kernel (sim/hover_lqi_batch.h), also instantiated in scalar code
+// for one trajectory (detail::hover_lqi_run_single, the bitwise check of a batch lane). It is not
+// HoverLqiSimulator's loop: in scalar code this restructured step executes about 1,370
+// instructions per step against the stage-by-stage loop's 700 (callgrind), so the single engine
+// keeps its own loop (src/sim/hover_lqi_loop.cc); across SIMD lanes the restructure pays.
 //
 // RK4 restructured for the small-angle model with the input held over the step: the rotational
 // subsystem (φ θ ψ p q r) does not depend on position or velocity, and the accelerations depend
 // only on the attitude and the held thrust. So one step is
 //   1. the sampled control u_k (block-sparse or dense K, pairwise sums);
 //   2. the four RK4 stages of the rotational subsystem (a short scalar chain);
-//   3. the sines and cosines of the twelve stage angles (φ, θ, ψ at four stages), all independent,
-//      evaluated in SIMD lanes;
+//   3. the sines and cosines of the stage angles (φ, θ, ψ at each of the four stages), one
+//      trajectory per SIMD lane;
 //   4. the translational stages in closed form: with ẋ = v, v̇ = a_j at stage j (a_j from step 3),
 //      RK4 gives exactly  x' = x + h v + h²/6 (a₁ + a₂ + a₃),  v' = v + h/6 (a₁ + 2a₂ + 2a₃ + a₄),
 //      and the integrators' stage derivatives x_j − x_r(t_j) from the stage positions
@@ -24,6 +27,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -162,23 +166,14 @@ void set_vehicle_lane(Block<V>& b, int lane, const QuadrotorParams& P) {
   set(b.inv_izz, 1.0 / P.Izz_kg_m2);
 }
 
-// Sines and cosines of the twelve stage angles ang[0..2][stage 0..3] (φ, θ, ψ).
+// sin and cos of one stage angle: sincos_fast for one trajectory (its two SSE2 lanes hold sin and
+// cos), sincos_lanes for a SIMD block (each lane's result equals sincos_fast's).
 template <class V>
-QUADLAB_ALWAYS_INLINE void stage_trig(const V (&ang)[3][4], V (&sn)[3][4], V (&cs)[3][4]) {
+QUADLAB_ALWAYS_INLINE void stage_sincos(const V& x, V& s, V& c) {
   if constexpr (sizeof(V) == sizeof(double)) {
-    // One trajectory: the four stages of an angle share one 4-lane vector.
-    for (int a = 0; a < 3; ++a) {
-      const v4d x = {ang[a][0], ang[a][1], ang[a][2], ang[a][3]};
-      v4d s, c;
-      sincos_lanes(x, s, c);
-      for (int j = 0; j < 4; ++j) {
-        sn[a][j] = s[j];
-        cs[a][j] = c[j];
-      }
-    }
+    sincos_fast(x, s, c);
   } else {
-    for (int a = 0; a < 3; ++a)
-      for (int j = 0; j < 4; ++j) sincos_lanes(ang[a][j], sn[a][j], cs[a][j]);
+    sincos_lanes(x, s, c);
   }
 }
 
@@ -186,8 +181,11 @@ QUADLAB_ALWAYS_INLINE void stage_trig(const V (&ang)[3][4], V (&sn)[3][4], V (&c
 template <class V, int N>
 QUADLAB_ALWAYS_INLINE void dot_tree(const double* row, const V* e, const int (&idx)[N], V& out) {
   V t[N];
+#pragma GCC unroll 16
   for (int i = 0; i < N; ++i) t[i] = row[idx[i]] * e[idx[i]];
+#pragma GCC unroll 4
   for (int w = 1; w < N; w *= 2)
+#pragma GCC unroll 16
     for (int i = 0; i + w < N; i += 2 * w) t[i] = t[i] + t[i + w];
   out = t[0];
 }
@@ -214,6 +212,7 @@ QUADLAB_ALWAYS_INLINE void step(const Shared& c, Block<V>& b, long k) {
 
   // Sampled control u_k = ū − K (s − s_ref).
   V e[kLoopStateSize];
+  #pragma GCC unroll 16
   for (int i = 0; i < kLoopStateSize; ++i) e[i] = s[i];
   e[kX] = s[kX] - xr0;
   e[kY] = s[kY] - yr0;
@@ -229,14 +228,17 @@ QUADLAB_ALWAYS_INLINE void step(const Shared& c, Block<V>& b, long k) {
     dot_tree(c.K[kU3], e, kLateral, u[kU3]);
     dot_tree(c.K[kU4], e, kYaw, u[kU4]);
   } else {
+    #pragma GCC unroll 16
     for (int i = 0; i < 4; ++i) dot_tree(c.K[i], e, kAll, u[i]);
   }
   u[kU1] = c.hover - u[kU1];
+  #pragma GCC unroll 16
   for (int i = 1; i < 4; ++i) u[i] = -u[i];
 
   // Applied input at the stage times t, t + h/2, t + h.
   V U0[4], Uh[4], Uf[4];
   if constexpr (kActuator) {
+    #pragma GCC unroll 16
     for (int i = 0; i < 4; ++i) {
       if constexpr (kInitActuator) b.act[i] = u[i];
       const V d = b.act[i] - u[i];
@@ -249,71 +251,109 @@ QUADLAB_ALWAYS_INLINE void step(const Shared& c, Block<V>& b, long k) {
       b.act[i] = wf;
     }
   } else {
+    #pragma GCC unroll 16
     for (int i = 0; i < 4; ++i) U0[i] = Uh[i] = Uf[i] = u[i];
   }
 
-  // Rotational stages: rates (p, q, r) and angles (φ, θ, ψ) at stages 1..4.
-  const V p = s[kP], q = s[kQ], r = s[kR];
-  V rate[3][4], drate[3][4], ang[3][4];
+  // The four stages streamed one after the other (few live values: no spills), each adding its
+  // contribution to the RK4 sums; weights 1, 2, 2, 1 as ((k1 + 2 k2) + 2 k3) + k4.
   const V* Us[4] = {U0, Uh, Uh, Uf};
   const double cstage[4] = {0.0, c.hh, c.hh, c.h};
+  const double xr[3][4] = {{xr0, xrh, xrh, xrf}, {yr0, yrh, yrh, yrf}, {zr0, zrh, zrh, zrf}};
+  V rate[3], drate[3], ang[3];
+  V sum_rate[3], sum_drate[3], sum_acc[3], sum_acc3[3], sum_xi[3], sum_psi;
+  V acc[3];
+#pragma GCC unroll 4
   for (int j = 0; j < 4; ++j) {
     if (j == 0) {
-      rate[0][0] = p;
-      rate[1][0] = q;
-      rate[2][0] = r;
-      for (int a = 0; a < 3; ++a) ang[a][0] = s[kPhi + a];
-    } else {
+#pragma GCC unroll 3
       for (int a = 0; a < 3; ++a) {
-        rate[a][j] = s[kP + a] + cstage[j] * drate[a][j - 1];
-        ang[a][j] = s[kPhi + a] + cstage[j] * rate[a][j - 1];
+        rate[a] = s[kP + a];
+        ang[a] = s[kPhi + a];
+      }
+    } else {
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) {
+        ang[a] = s[kPhi + a] + cstage[j] * rate[a];  // uses the previous stage's rate
+        rate[a] = s[kP + a] + cstage[j] * drate[a];  // and its rate derivative
       }
     }
-    const V pj = rate[0][j], qj = rate[1][j], rj = rate[2][j];
-    drate[0][j] = (Us[j][kU2] - qj * (rj * b.dzy + b.jr_omega)) * b.inv_ixx;
-    drate[1][j] = (Us[j][kU3] + pj * (b.jr_omega - rj * b.dxz)) * b.inv_iyy;
-    drate[2][j] = (Us[j][kU4] - (pj * qj) * b.dyx) * b.inv_izz;
-  }
-
-  V sn[3][4], cs[3][4];
-  stage_trig<V>(ang, sn, cs);
-
-  // Accelerations at the stages.
-  V acc[3][4];
-  for (int j = 0; j < 4; ++j) {
+    drate[0] = (Us[j][kU2] - rate[1] * (rate[2] * b.dzy + b.jr_omega)) * b.inv_ixx;
+    drate[1] = (Us[j][kU3] + rate[0] * (b.jr_omega - rate[2] * b.dxz)) * b.inv_iyy;
+    drate[2] = (Us[j][kU4] - (rate[0] * rate[1]) * b.dyx) * b.inv_izz;
+    V sphi, cphi, sth, cth, spsi, cpsi;
+    stage_sincos(ang[0], sphi, cphi);
+    stage_sincos(ang[1], sth, cth);
+    stage_sincos(ang[2], spsi, cpsi);
+    // Integrator stage derivatives x_j − x_r(t_j) from the stage positions (before acc is
+    // overwritten: stages 3 and 4 use the accelerations of stages 1 and 2).
+    V kxi[3];
+#pragma GCC unroll 3
+    for (int a = 0; a < 3; ++a) {
+      const V x = s[kX + a], v = s[kVx + a];
+      if (j == 0) kxi[a] = x - xr[a][0];
+      if (j == 1) kxi[a] = (x + c.hh * v) - xr[a][1];
+      if (j == 2) kxi[a] = (x + c.hh * (v + c.hh * acc[a])) - xr[a][2];
+      if (j == 3) kxi[a] = (x + c.h * (v + c.hh * acc[a])) - xr[a][3];
+    }
     const V tpm = Us[j][kU1] * b.inv_m;
-    const V cphi_stheta = cs[0][j] * sn[1][j];
-    acc[0][j] = -(cphi_stheta * cs[2][j] + sn[0][j] * sn[2][j]) * tpm;
-    acc[1][j] = -(cphi_stheta * sn[2][j] - sn[0][j] * cs[2][j]) * tpm;
-    acc[2][j] = b.grav - (cs[0][j] * cs[1][j]) * tpm;
+    const V cphi_sth = cphi * sth;
+    acc[0] = -(cphi_sth * cpsi + sphi * spsi) * tpm;
+    acc[1] = -(cphi_sth * spsi - sphi * cpsi) * tpm;
+    acc[2] = b.grav - (cphi * cth) * tpm;
+    const V kpsi = ang[2] - c.psi0;
+    if (j == 0) {
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) {
+        sum_rate[a] = rate[a];
+        sum_drate[a] = drate[a];
+        sum_acc[a] = acc[a];
+        sum_acc3[a] = acc[a];
+        sum_xi[a] = kxi[a];
+      }
+      sum_psi = kpsi;
+    } else if (j < 3) {
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) {
+        sum_rate[a] = sum_rate[a] + 2.0 * rate[a];
+        sum_drate[a] = sum_drate[a] + 2.0 * drate[a];
+        sum_acc[a] = sum_acc[a] + 2.0 * acc[a];
+        sum_acc3[a] = sum_acc3[a] + acc[a];
+        sum_xi[a] = sum_xi[a] + 2.0 * kxi[a];
+      }
+      sum_psi = sum_psi + 2.0 * kpsi;
+    } else {
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) {
+        sum_rate[a] = sum_rate[a] + rate[a];
+        sum_drate[a] = sum_drate[a] + drate[a];
+        sum_acc[a] = sum_acc[a] + acc[a];
+        sum_xi[a] = sum_xi[a] + kxi[a];
+      }
+      sum_psi = sum_psi + kpsi;
+    }
   }
 
-  // Integrators: stage derivatives x_j − x_r(t_j).
-  const double xr[3][3] = {{xr0, xrh, xrf}, {yr0, yrh, yrf}, {zr0, zrh, zrf}};
+  // RK4 update; positions in closed form x' = x + h v + h²/6 (a₁ + a₂ + a₃).
+#pragma GCC unroll 3
   for (int a = 0; a < 3; ++a) {
-    const V x = s[kX + a], v = s[kVx + a];
-    const V k1 = x - xr[a][0];
-    const V k2 = (x + c.hh * v) - xr[a][1];
-    const V k3 = (x + c.hh * (v + c.hh * acc[a][0])) - xr[a][1];
-    const V k4 = (x + c.h * (v + c.hh * acc[a][1])) - xr[a][2];
-    s[kXiX + a] = s[kXiX + a] + c.h6 * ((k1 + k4) + 2.0 * (k2 + k3));
-    s[kX + a] = x + (c.h * v + c.hsq6 * ((acc[a][0] + acc[a][1]) + acc[a][2]));
-    s[kVx + a] = v + c.h6 * ((acc[a][0] + acc[a][3]) + 2.0 * (acc[a][1] + acc[a][2]));
+    s[kX + a] = s[kX + a] + (c.h * s[kVx + a] + c.hsq6 * sum_acc3[a]);
+    s[kVx + a] = s[kVx + a] + c.h6 * sum_acc[a];
+    s[kXiX + a] = s[kXiX + a] + c.h6 * sum_xi[a];
+    s[kPhi + a] = s[kPhi + a] + c.h6 * sum_rate[a];
+    s[kP + a] = s[kP + a] + c.h6 * sum_drate[a];
   }
-  {
-    const V k1 = ang[2][0] - c.psi0, k2 = ang[2][1] - c.psi0, k3 = ang[2][2] - c.psi0,
-            k4 = ang[2][3] - c.psi0;
-    s[kXiPsi] = s[kXiPsi] + c.h6 * ((k1 + k4) + 2.0 * (k2 + k3));
-  }
-  for (int a = 0; a < 3; ++a) {
-    s[kPhi + a] = s[kPhi + a] + c.h6 * ((rate[a][0] + rate[a][3]) + 2.0 * (rate[a][1] + rate[a][2]));
-    s[kP + a] = s[kP + a] + c.h6 * ((drate[a][0] + drate[a][3]) + 2.0 * (drate[a][1] + drate[a][2]));
-  }
+  s[kXiPsi] = s[kXiPsi] + c.h6 * sum_psi;
 }
 
+// Local copies of the constants and the block: the state stores cannot alias them, so the
+// compiler keeps the state in registers and does not reload the constants after every store.
 template <class V, bool kBlockGain, bool kActuator>
-QUADLAB_ALWAYS_INLINE void run_steps(const Shared& c, Block<V>& b, long first_step, long steps) {
+QUADLAB_ALWAYS_INLINE void run_steps(const Shared& shared, Block<V>& block, long first_step, long steps) {
+  const Shared c = shared;
+  Block<V> b = block;
   for (long k = first_step; k < first_step + steps; ++k) step<V, kBlockGain, kActuator>(c, b, k);
+  block = b;
 }
 
 // ---- batch driver ----------------------------------------------------------------------------
@@ -396,7 +436,7 @@ void run_sse2(const BatchJob& job) { run_block_range<v2d>(job); }
 
 enum class Isa { kSse2, kAvx2, kAvx512 };
 
-Isa detect_isa() {
+Isa cpu_isa() {
   static const Isa isa = [] {
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx512f")) return Isa::kAvx512;
@@ -404,6 +444,12 @@ Isa detect_isa() {
     return Isa::kSse2;
   }();
   return isa;
+}
+
+std::atomic<int> g_isa_limit{2};  // detail::set_batch_isa_limit
+
+Isa detect_isa() {
+  return static_cast<Isa>(std::min(static_cast<int>(cpu_isa()), g_isa_limit.load(std::memory_order_relaxed)));
 }
 
 void require_finite_value(double v, const char* what) {
@@ -439,6 +485,12 @@ bool has_block_structure(const LoopGain& K) {
   const double kmax = K.cwiseAbs().maxCoeff();
   const double off = (K.array() * (1.0 - mask.array())).abs().maxCoeff();
   return off <= 1e-12 * kmax;
+}
+
+int set_batch_isa_limit(int level) {
+  const int clamped = std::clamp(level, 0, 2);
+  g_isa_limit.store(clamped, std::memory_order_relaxed);
+  return std::min(clamped, static_cast<int>(cpu_isa()));
 }
 
 LoopState hover_lqi_run_single(const HoverLqiController& controller, bool block_gain,

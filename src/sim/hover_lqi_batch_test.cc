@@ -78,7 +78,7 @@ std::vector<HoverLqiTrajectory> varied_trajectories(const HoverLqiWorkload& w, i
   return out;
 }
 
-TEST(HoverLqiBatch, EqualsSingleRunsBitForBit) {
+TEST(HoverLqiBatch, EqualsSingleRuns) {
   // Ideal actuator, mass and g of the workload (so ū = m g is the vehicle's own, as
   // HoverLqiSimulator assumes), other vehicle constants and initial states varied; 11 trajectories
   // so that the last SIMD block is partly padding.
@@ -94,13 +94,20 @@ TEST(HoverLqiBatch, EqualsSingleRunsBitForBit) {
   for (size_t i = 0; i < trajectories.size(); ++i) {
     HoverLqiWorkload wi = w;
     wi.params = trajectories[i].vehicle;
-    const HoverLqiSimulator single(wi);
-    const LoopState si = single.run(trajectories[i].initial_state, 0, w.steps);
-    // Same kernel, same IEEE operations per lane, no contraction: bitwise equality is expected.
-    EXPECT_EQ(res.final_state[i], si) << "trajectory " << i;
+    // The batch kernel run for one trajectory in scalar code: same IEEE operations per lane, no
+    // contraction, so bitwise equality is expected.
+    const LoopState kernel1 = detail::hover_lqi_run_single(HoverLqiController::from_workload(wi), true,
+                                                           wi.params, trajectories[i].initial_state, 0, w.steps);
+    EXPECT_EQ(res.final_state[i], kernel1) << "trajectory " << i;
     EXPECT_TRUE(res.finite[i]);
+    // The single-trajectory engine (stage-by-stage RK4, sequential gain sums): the same RK4 step
+    // with its sums associated differently, so the two differ by accumulated rounding only. Observed
+    // 2.0–2.3e-11 after 3,000 steps (not the 1e-12 hoped for: the closed loop with integral action
+    // carries the per-step rounding differences along); bound 1e-10.
+    const LoopState si = HoverLqiSimulator(wi).run(trajectories[i].initial_state, 0, w.steps);
+    EXPECT_LT((res.final_state[i] - si).cwiseAbs().maxCoeff(), 1e-10) << "trajectory " << i;
     // And the independent plain reference agrees to the issue's 1e-9.
-    EXPECT_LT((si - simulate_hover_lqi_plain(wi, trajectories[i].initial_state, 0, w.steps)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((res.final_state[i] - simulate_hover_lqi_plain(wi, trajectories[i].initial_state, 0, w.steps)).cwiseAbs().maxCoeff(), 1e-9);
   }
   // Trajectories differ (the test is not comparing copies of one run).
   EXPECT_GT((res.final_state[0] - res.final_state[10]).cwiseAbs().maxCoeff(), 1e-3);
@@ -126,6 +133,28 @@ TEST(HoverLqiBatch, ResultDoesNotDependOnPositionInBatch) {
     EXPECT_EQ(one.final_state[0], all.final_state[i]) << "trajectory " << i;
     EXPECT_EQ(rev.final_state[trajectories.size() - 1 - i], all.final_state[i]) << "trajectory " << i;
   }
+}
+
+TEST(HoverLqiBatch, SameBitsOnEverySimdCodePath) {
+  // SSE2 (2 lanes), AVX2 (4) and AVX-512 (8) code, where this CPU has them: no FMA contraction,
+  // lane-wise IEEE operations, so the results must be identical (the claim that a campaign's
+  // results do not depend on the machine it runs on).
+  const HoverLqiWorkload w = issue8_workload();
+  auto trajectories = varied_trajectories(w, 13);
+  for (int i = 0; i < 13; ++i) trajectories[i].motor_time_constant_s = 0.004 * (i % 3);
+  const HoverLqiBatchSimulator batch(HoverLqiController::from_workload(w));
+  HoverLqiBatchOptions opt;
+  opt.steps = 2000;
+  const HoverLqiBatchResult best = batch.run(trajectories, opt);
+  const int top = detail::set_batch_isa_limit(2);
+  for (int level = 0; level < top; ++level) {
+    EXPECT_EQ(detail::set_batch_isa_limit(level), level);
+    const HoverLqiBatchResult r = batch.run(trajectories, opt);
+    for (size_t i = 0; i < trajectories.size(); ++i) {
+      EXPECT_EQ(r.final_state[i], best.final_state[i]) << "level " << level << " trajectory " << i;
+    }
+  }
+  detail::set_batch_isa_limit(2);
 }
 
 TEST(HoverLqiBatch, ActuatorGainOffsetAndLagMatchPlainImplementation) {
@@ -211,7 +240,9 @@ TEST(HoverLqiBatch, DivergingTrajectoryIsFlaggedAndOthersUnaffected) {
   const HoverLqiBatchResult res = batch.run(trajectories, opt);
   EXPECT_TRUE(res.finite[0]);
   EXPECT_FALSE(res.finite[1] && res.final_state[1].cwiseAbs().maxCoeff() < 1e3);
-  EXPECT_EQ(res.final_state[0], HoverLqiSimulator(w).run());
+  EXPECT_EQ(res.final_state[0], detail::hover_lqi_run_single(HoverLqiController::from_workload(w), true, w.params,
+                                                              LoopState::Zero(), 0, opt.steps));
+  EXPECT_LT((res.final_state[0] - HoverLqiSimulator(w).run()).cwiseAbs().maxCoeff(), 1e-9);  // rounding (see above)
 }
 
 TEST(HoverLqiBatch, RejectsBadInputNamingTheTrajectory) {

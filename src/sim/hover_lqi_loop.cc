@@ -59,13 +59,10 @@ HoverLqiSimulator::HoverLqiSimulator(const HoverLqiWorkload& workload) : workloa
 
 LoopState HoverLqiSimulator::run(const LoopState& s0, long first_step, long steps) const {
   const QuadrotorParams& P = workload_.params;
-  if (P.kinematics == Kinematics::kSmallAngle) {
-    // The restructured kernel shared with the batch engine (src/sim/hover_lqi_batch.cc).
-    return detail::hover_lqi_run_single(HoverLqiController::from_workload(workload_), block_gain_, P, s0,
-                                        first_step, steps);
-  }
-  // Full Euler kinematics: the attitude kinematics couple to the trig, so the generic stage-by-stage
-  // RK4 below (same answer as the plain reference to rounding).
+  // Stage-by-stage RK4 (both kinematics). The batch kernel's restructured step
+  // (src/sim/hover_lqi_batch.cc, detail::hover_lqi_run_single) was tried here: for one trajectory
+  // it executes more instructions (≈1,370 vs ≈700 per step, callgrind) because its scalar code keeps
+  // more values live; this loop stays the single-trajectory engine.
   const double h = workload_.dt_s;
   const double hh = 0.5 * h;
   const double hover = P.hover_thrust_N();

@@ -17,9 +17,15 @@
 // arithmetic), so a trajectory's result does not depend on its position in the batch, on the
 // batch size, on the SIMD width the CPU offers (SSE2, AVX2 or AVX-512 code is chosen at run time)
 // or on the thread that runs it. With an ideal actuator (g = 1, o = 0, τ = 0), the workload's
-// vehicle and the workload's ū and reference, trajectory i equals HoverLqiSimulator::run from
-// the same initial state bit for bit (both run the same kernel; tested in
-// sim/hover_lqi_batch_test.cc).
+// vehicle and the workload's ū and reference, trajectory i equals detail::hover_lqi_run_single
+// (the same kernel in scalar code) bit for bit, and HoverLqiSimulator::run (stage-by-stage RK4,
+// sums associated differently) to rounding: 2e-11 after 3,000 steps, 1e-10 tested
+// (sim/hover_lqi_batch_test.cc); both equal the plain reference to 1e-9.
+//
+// Kernel: for small-angle kinematics with the input held over the step the rotational subsystem
+// does not depend on position or velocity, so the translational RK4 stages have a closed form
+// (x' = x + h v + h²/6 (a₁ + a₂ + a₃), v' = v + h/6 (a₁ + 2a₂ + 2a₃ + a₄)); the same RK4 step,
+// re-associated (src/sim/hover_lqi_batch.cc).
 #pragma once
 
 #include <cstdint>
@@ -134,12 +140,17 @@ class HoverLqiBatchSimulator {
 HoverLqiTrajectory issue8_trajectory(const HoverLqiWorkload& workload);
 
 namespace detail {
-/// The single-trajectory kernel HoverLqiSimulator uses for small-angle kinematics (the same
-/// kernel as the batch, one trajectory, trig of the four RK4 stages evaluated in SIMD lanes).
-/// Runs `steps` steps of the loop from s0 at step index first_step with an ideal actuator.
+/// The batch kernel for one trajectory in scalar code (ideal actuator): equals a batch lane bit for
+/// bit; used by the tests and the bench command to check the batch. Runs `steps` steps of the loop
+/// from s0 at step index first_step. block_gain must be has_block_structure(controller.K) or false.
 LoopState hover_lqi_run_single(const HoverLqiController& controller, bool block_gain,
                                const models::QuadrotorParams& vehicle, const LoopState& s0,
                                long first_step, long steps);
+/// Limits the batch's code path to at most `level` (0 SSE2, 1 AVX2, 2 AVX-512, clamped to 0..2;
+/// the default is 2, i.e. the best the CPU has) and returns the level now in effect on this CPU.
+/// For tests and benchmarks comparing the paths; process-wide, not meant to be changed while a
+/// batch runs.
+int set_batch_isa_limit(int level);
 /// True when K has the hover block structure (altitude: U1 on z, vz, ξz; yaw: U4 on ψ, r, ξψ;
 /// lateral: U2, U3 on x, y, vx, vy, φ, θ, p, q, ξx, ξy), every other entry ≤ 1e-12·max|K|.
 bool has_block_structure(const LoopGain& K);

@@ -81,10 +81,10 @@ void register_montecarlo(CLI::App& app, GlobalOptions&) {
     if (seed_opt->count() == 0) throw InputError("montecarlo: --seed S is required (results depend on it)");
     if (out_dir.empty()) throw InputError("montecarlo: --out DIR is required");
     const long hw = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()));
-    const long t = threads_opt->count() ? static_cast<long>(std::clamp<long long>(threads, -1, 1 << 20)) : hw;
+    const long t = threads_opt->count() ? static_cast<long>(std::clamp<long long>(threads, -(1LL << 20), 1LL << 20)) : hw;
     const bool sharded = !shard_text.empty();
     const mc::Shard shard = sharded ? mc::parse_shard(shard_text) : mc::Shard{0, 1};
-    const long n = static_cast<long>(std::clamp<long long>(runs, -1, 1LL << 40));
+    const long n = static_cast<long>(std::clamp<long long>(runs, -(1LL << 40), 1LL << 40));
     mc::validate_run_options(n, t, shard);
 
     const auto root = io::ConfigNode::load_file(study);

@@ -162,7 +162,7 @@ TEST(CliMontecarlo, BadInputsExitWith2AndSayWhy) {
   expect2("montecarlo " + study + " --seed 1 --out " + out, "--runs N is required");
   expect2(base + " --runs abc", "");
   // Unknown distribution: file:line:col of the entry.
-  const std::string bad = short_campaign("{dist: normal, sigma_rel: 0.05}        # payload", "{dist: lognormal, sigma_rel: 0.05}");
+  const std::string bad = short_campaign("{dist: normal, sigma_rel: 0.05}        # payload", "{dist: lognormal, sigma_rel: 0.05}        # payload");
   const auto r = run_cli("montecarlo " + bad + " --runs 2 --seed 1 --out " + out);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("campaign.yaml:"), std::string::npos) << r.err;

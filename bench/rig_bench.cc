@@ -51,6 +51,39 @@ void BM_RigFirmwareSchedule60s(benchmark::State& state) {
 }
 BENCHMARK(BM_RigFirmwareSchedule60s)->Unit(benchmark::kMillisecond);
 
+// The same run writing into one reused trace (simulate_rig's output-argument overload): no
+// allocation and no fresh pages per run. The returning overload frees ~480 kB of trace per run;
+// glibc gives the heap top back to the kernel and the next run faults the pages in again, which on
+// this VM (TLB shoot-downs) cost about as much as the simulation itself.
+void BM_RigFirmwareSchedule60sReusedTrace(benchmark::State& state) {
+  const auto p = thesis();
+  models::RigPlantOptions plant;
+  models::Mpu6050Options imu;
+  imu.gyro_bias_deg_s = 0.5;
+  sim::RigLoopOptions loop;
+  loop.duration_s = 60.0;
+  loop.plant_step_s = 1e-3;
+  loop.control_period_s = 1e-2;
+  loop.saturation = true;
+  loop.pwm_quantization = true;
+  loop.computation_delay = true;
+  Eigen::Matrix2d K;
+  K << 1.796473, 0.183891, -2.084943, -0.213420;
+  sim::StateFeedbackLaw law(K, K.col(0), 1300.0);
+  const auto ref = sim::firmware_schedule(25.0);
+  sim::RigTrace tr;
+  for (auto _ : state) {
+    sim::simulate_rig(p, plant, imu, law, ref, loop, tr);
+    benchmark::DoNotOptimize(tr.angle_deg.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["plant_steps_per_s"] =
+      benchmark::Counter(60000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RigFirmwareSchedule60sReusedTrace)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

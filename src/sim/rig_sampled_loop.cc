@@ -7,12 +7,76 @@
 #include <cmath>
 
 #include "quadlab/core/error.h"
-#include "quadlab/sim/integrators.h"
 
 namespace quadlab::sim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
+
+// The plant over one control period: `substeps` RK4 steps of models::rig_dynamics_from_thrust
+// with the commanded thrusts c4, c2 held. Written out on scalars so that the four stages of the
+// angle/rate pair and of the two thrust states are independent chains the CPU overlaps, with the
+// motor-lag switch and the "no disturbance" case decided once per period — but in exactly the
+// operation order of sim::rk4_step over that function (x + (h/2)·k1, …, x + h/6·(((k1 + 2k2) +
+// 2k3) + k4)), so the results are bit-for-bit those of the generic integrator
+// (rig_sampled_loop_reference_test.cc checks it).
+template <bool kLag>
+void integrate_period(const models::RigDynamicsCoefficients& k, double c4, double c2,
+                      const std::vector<TorquePulse>& disturbances, double t, double h, long substeps,
+                      models::RigState& x) {
+  const double a = k.arm_over_inertia, fr = k.friction_over_inertia, ij = k.inv_inertia,
+               it = k.inv_motor_tau;
+  const double hh = 0.5 * h, h6 = h / 6.0;
+  auto torque = [&](double tt) {
+    double dist = 0.0;
+    for (const auto& d : disturbances) {
+      if (tt >= d.start_s && tt < d.start_s + d.duration_s) dist += d.torque_N_m;
+    }
+    return ij * dist;
+  };
+  const bool none = disturbances.empty();
+  const double zero_torque = ij * 0.0;
+  double x0 = x(0), x1 = x(1), x2 = x(2), x3 = x(3);
+  for (long s = 0; s < substeps; ++s) {
+    const double ts = t + static_cast<double>(s) * h;
+    const double w1 = none ? zero_torque : torque(ts);
+    const double w2 = none ? zero_torque : torque(ts + 0.5 * h);
+    const double w4 = none ? zero_torque : torque(ts + h);
+    // stage 1
+    const double f4a = kLag ? x2 : c4, f2a = kLag ? x3 : c2;
+    const double k1_0 = x1;
+    const double k1_1 = a * (f4a - f2a) - fr * x1 + w1;
+    const double k1_2 = kLag ? (c4 - x2) * it : 0.0;
+    const double k1_3 = kLag ? (c2 - x3) * it : 0.0;
+    // stage 2
+    const double y1 = x1 + hh * k1_1, y2 = x2 + hh * k1_2, y3 = x3 + hh * k1_3;
+    const double f4b = kLag ? y2 : c4, f2b = kLag ? y3 : c2;
+    const double k2_0 = y1;
+    const double k2_1 = a * (f4b - f2b) - fr * y1 + w2;
+    const double k2_2 = kLag ? (c4 - y2) * it : 0.0;
+    const double k2_3 = kLag ? (c2 - y3) * it : 0.0;
+    // stage 3
+    const double z1 = x1 + hh * k2_1, z2 = x2 + hh * k2_2, z3 = x3 + hh * k2_3;
+    const double f4c = kLag ? z2 : c4, f2c = kLag ? z3 : c2;
+    const double k3_0 = z1;
+    const double k3_1 = a * (f4c - f2c) - fr * z1 + w2;
+    const double k3_2 = kLag ? (c4 - z2) * it : 0.0;
+    const double k3_3 = kLag ? (c2 - z3) * it : 0.0;
+    // stage 4
+    const double v1 = x1 + h * k3_1, v2 = x2 + h * k3_2, v3 = x3 + h * k3_3;
+    const double f4d = kLag ? v2 : c4, f2d = kLag ? v3 : c2;
+    const double k4_0 = v1;
+    const double k4_1 = a * (f4d - f2d) - fr * v1 + w4;
+    const double k4_2 = kLag ? (c4 - v2) * it : 0.0;
+    const double k4_3 = kLag ? (c2 - v3) * it : 0.0;
+    x0 += h6 * (((k1_0 + 2.0 * k2_0) + 2.0 * k3_0) + k4_0);
+    x1 += h6 * (((k1_1 + 2.0 * k2_1) + 2.0 * k3_1) + k4_1);
+    x2 += h6 * (((k1_2 + 2.0 * k2_2) + 2.0 * k3_2) + k4_2);
+    x3 += h6 * (((k1_3 + 2.0 * k2_3) + 2.0 * k3_3) + k4_3);
+  }
+  x << x0, x1, x2, x3;
+}
+
 }  // namespace
 
 StateFeedbackLaw::StateFeedbackLaw(const Eigen::Matrix2d& K, const Eigen::Vector2d& k_r,
@@ -85,6 +149,14 @@ RigReference impulse_reference(double amplitude_deg, double time_s) {
 RigTrace simulate_rig(const models::Rig1DofParameters& p, const models::RigPlantOptions& plant,
                       const models::Mpu6050Options& imu_options, RigLaw& law,
                       const RigReference& r, const RigLoopOptions& o) {
+  RigTrace tr;
+  simulate_rig(p, plant, imu_options, law, r, o, tr);
+  return tr;
+}
+
+void simulate_rig(const models::Rig1DofParameters& p, const models::RigPlantOptions& plant,
+                  const models::Mpu6050Options& imu_options, RigLaw& law, const RigReference& r,
+                  const RigLoopOptions& o, RigTrace& tr) {
   models::validate(p);
   if (!(o.control_period_s > 0.0) || !std::isfinite(o.control_period_s)) {
     throw InputError(fmt::format("the control period must be positive, got {} s", o.control_period_s));
@@ -111,11 +183,10 @@ RigTrace simulate_rig(const models::Rig1DofParameters& p, const models::RigPlant
   const double h = o.control_period_s / static_cast<double>(substeps);
   const auto n = static_cast<Eigen::Index>(std::floor(o.duration_s / o.control_period_s + 1e-9)) + 1;
 
-  RigTrace tr;
   for (Vector* v : {&tr.t_s, &tr.reference_deg, &tr.angle_deg, &tr.rate_deg_s,
                     &tr.measured_angle_deg, &tr.measured_rate_deg_s, &tr.pwm4_us, &tr.pwm2_us,
                     &tr.command4_us, &tr.command2_us}) {
-    v->resize(n);
+    if (v->size() != n) v->resize(n);  // a reused trace of the same length keeps its storage
   }
   models::Mpu6050 imu(imu_options);
   imu.reset();
@@ -160,16 +231,12 @@ RigTrace simulate_rig(const models::Rig1DofParameters& p, const models::RigPlant
     // The signals are held (ZOH) over the period, so the commanded thrusts are too.
     const double c4 = models::rig_commanded_thrust_N(p.motor4, plant, applied(0));
     const double c2 = models::rig_commanded_thrust_N(p.motor2, plant, applied(1));
-    auto f = [&](double tt, const models::RigState& xx) {
-      double dist = 0.0;
-      for (const auto& d : o.disturbances) {
-        if (tt >= d.start_s && tt < d.start_s + d.duration_s) dist += d.torque_N_m;
-      }
-      return models::rig_dynamics_from_thrust(coef, xx, c4, c2, dist);
-    };
-    for (long s = 0; s < substeps; ++s) rk4_step(f, t + static_cast<double>(s) * h, h, x);
+    if (coef.motor_lag) {
+      integrate_period<true>(coef, c4, c2, o.disturbances, t, h, substeps, x);
+    } else {
+      integrate_period<false>(coef, c4, c2, o.disturbances, t, h, substeps, x);
+    }
   }
-  return tr;
 }
 
 }  // namespace quadlab::sim

@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <numeric>
+#include <optional>
+#include <tuple>
 
 #include "quadlab/core/error.h"
 #include "quadlab/design/lqi.h"
@@ -172,7 +176,73 @@ struct LawSpec {
 
 // ---------------------------------------------------------------------------------------------
 
-StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
+namespace {
+
+// ---- the specs on the rig (settling / overshoot under saturation, delay and sensor bias) ----
+
+// Time-optimal transfer of the pivoting bar by A [deg] from rest, with the largest angular
+// accelerations the saturated motors give, a_up (towards the target) and a_down (braking)
+// [deg/s²], and viscous friction k = c/Jx [1/s]; the motor lag is ignored (thrust changes at
+// once), so this is a lower bound for any law. The response must enter the band A·(1 − band) and
+// never pass A·(1 + overshoot): at the band edge the rate may be at most the one that brakes to
+// rest within A·(band + overshoot). Returns the bang-bang time [s] (without sampling latency).
+double min_transfer_time_s(double A, double a_up, double a_down, double k, double band, double overshoot) {
+  const bool fr = k > 1e-12;
+  // distance to brake from rate v to rest with deceleration a_down + k·v
+  auto brake_dist = [&](double v) {
+    return fr ? (v - a_down / k * std::log1p(k * v / a_down)) / k : v * v / (2.0 * a_down);
+  };
+  // the largest rate at the band edge that stops within the allowance (bisection: monotone)
+  const double allow = A * (band + overshoot);
+  double lo = 0.0, hi = 1e6;
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (brake_dist(m) <= allow ? lo : hi) = m;
+  }
+  const double ve = lo, xe = A * (1.0 - band);
+  if (fr && a_up / k <= 0.0) return std::numeric_limits<double>::infinity();
+  // accelerate to vp (time t1, distance x1), brake from vp to ve (time t2, distance x2)
+  auto accel = [&](double vp, double& t1) {
+    if (!fr) {
+      t1 = vp / a_up;
+      return vp * vp / (2.0 * a_up);
+    }
+    t1 = -std::log1p(-k * vp / a_up) / k;
+    return (a_up / k) * (t1 - (1.0 - std::exp(-k * t1)) / k);
+  };
+  auto decel = [&](double vp, double& t2) {
+    if (!fr) {
+      t2 = (vp - ve) / a_down;
+      return (vp * vp - ve * ve) / (2.0 * a_down);
+    }
+    t2 = std::log((vp + a_down / k) / (ve + a_down / k)) / k;
+    return (vp + a_down / k) * (1.0 - std::exp(-k * t2)) / k - a_down / k * t2;
+  };
+  const double vmax = fr ? a_up / k * (1.0 - 1e-12) : 1e9;
+  lo = ve;
+  hi = vmax;
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    double t1 = 0, t2 = 0;
+    (accel(m, t1) + decel(m, t2) < xe ? lo : hi) = m;
+  }
+  double t1 = 0, t2 = 0;
+  accel(lo, t1);
+  decel(lo, t2);
+  return t1 + t2;
+}
+
+struct SpecTrial {
+  double angle_max_deg = 0.0, rate_max_deg_s = 0.0, integral_max_deg_s = 0.0;
+  lti::StepInfo info;
+  double peak_command_us = 0.0;
+};
+
+
+std::vector<double> stdv(const Eigen::Ref<const Vector>& v) { return {v.data(), v.data() + v.size()}; }
+
+// The whole study; fills `D` (the figures' series) when it is not null.
+StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
   StudyOutput out;
   Json& R = out.results;
   R["study"] = "rig-1dof";
@@ -210,6 +280,29 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
                       {"residuals_N", io::vector_to_json(c.fit.residuals)}});
   }
   R["identification"] = {{"motors", motors}};
+  if (D) {
+    for (const auto* pr : {&c4, &c2}) {
+      const auto& c = *pr;
+      const RigMotorData& m = pr == &c4 ? s.motor4 : s.motor2;
+      RigReportData::Motor dm;
+      dm.name = m.name;
+      if (!c.groups.empty()) {
+        for (const auto& g : c.groups) {
+          dm.signal_us.push_back(g.signal_us);
+          dm.thrust_N.push_back(g.mean_N);
+        }
+      } else {
+        const double k = ident::newtons_per(ident::parse_thrust_unit(m.thrust_unit));
+        dm.signal_us = stdv(m.signal_us);
+        for (Eigen::Index i = 0; i < m.thrust.size(); ++i) dm.thrust_N.push_back(k * m.thrust(i));
+      }
+      dm.residual_N = stdv(c.fit.residuals);
+      dm.slope_N_per_us = c.fit.slope;
+      dm.intercept_N = c.fit.intercept;
+      dm.r2 = c.fit.r2;
+      D->motors.push_back(std::move(dm));
+    }
+  }
 
   // ---- 2. inertia ----
   double Jx = s.inertia_kg_m2;
@@ -275,6 +368,39 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
     const auto y = lti::step(servo.closed_loop, 0, t);
     const Vector y25 = 25.0 * y.y.row(0).transpose();
     out.files.emplace_back("design_step_25deg.csv", csv({"t_s", "angle_deg"}, {&t, &y25}));
+    if (D) {
+      // Open loop (Figure 14): the double integrator's response to a unit pulse (impulse:
+      // y = b·t) and to a 1 µs step (y = b·t²/2) of each input, over 1 s.
+      const Vector to = Vector::LinSpaced(201, 0.0, 1.0);
+      D->open_t_s = stdv(to);
+      const Vector s4 = lti::step(pub, 0, to).y.row(0).transpose();
+      const Vector s2 = lti::step(pub, 1, to).y.row(0).transpose();
+      D->open_step4 = stdv(s4);
+      D->open_step2 = stdv(s2);
+      for (Eigen::Index i = 0; i < to.size(); ++i) {
+        // C·e^{At}·B_j for A = [0 1; 0 0]: the rate gain times t (the plant is exactly this)
+        const Matrix eAt = (Matrix(2, 2) << 1.0, to(i), 0.0, 1.0).finished();
+        D->open_impulse4.push_back((pub.C() * eAt * pub.B().col(0))(0, 0));
+        D->open_impulse2.push_back((pub.C() * eAt * pub.B().col(1))(0, 0));
+      }
+      D->open_loop_poles = lti::poles(pub);
+      D->closed_loop_poles = lti::poles(servo.closed_loop);
+      D->physical_closed_loop_poles = lti::poles(design::type1_servo(physdeg, K).closed_loop);
+      D->closed_t_s = stdv(t);
+      D->closed_step = stdv(y.y.row(0).transpose());
+      lti::TimeGridOptions g;
+      g.t_final_s = 2.0;
+      g.dt_s = 0.001;
+      const auto imp = lti::impulse(servo.closed_loop, 0, g);
+      // same grid as t (2001 points on [0, 2])
+      const Eigen::Index ni = std::min<Eigen::Index>(imp.t.size(), t.size());
+      D->closed_impulse = stdv(imp.y.row(0).transpose().head(ni));
+      D->closed_t_s.resize(static_cast<std::size_t>(ni));
+      D->closed_step.resize(static_cast<std::size_t>(ni));
+      D->closed_step_info = design_si;
+      const auto yp = lti::step(design::type1_servo(physdeg, K).closed_loop, 0, t);
+      D->physical_step = stdv(yp.y.row(0).transpose().head(ni));
+    }
   }
 
   // ---- 5. discretization ----
@@ -285,6 +411,10 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
     const Vector tc = Vector::LinSpaced(nc, 0.0, h * static_cast<double>(nc - 1));
     const Matrix uc = Matrix::Constant(1, nc, s.discretization_step_deg);
     const Vector yc = lti::lsim(servo.closed_loop, uc, tc).y.row(0).transpose();
+    if (D) {
+      D->continuous_t_s = stdv(tc);
+      D->continuous_deg = stdv(yc);
+    }
     for (const auto method : s.methods) {
       for (const double Ts : s.sample_times_s) {
         const auto d = lti::c2d(servo.closed_loop, Ts, method);
@@ -313,6 +443,10 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
                         {"mae", fm.mae},
                         {"percent_error", opt(fm.mae_percent_of_mean_abs)},
                         {"stepinfo", stepinfo_json(lti::step_info(d))}});
+        if (D) {
+          D->discrete.push_back({lti::to_string(method), Ts, stdv(td), stdv(yd), stdv(yci), fm.mae,
+                                 fm.mae_percent_of_mean_abs, lti::poles(d)});
+        }
         out.files.emplace_back(fmt::format("discretization/{}_{}.csv", lti::to_string(method), ts_label(Ts)),
                                csv({"t_s", "discrete_deg", "continuous_deg"}, {&td, &yd, &yci}));
       }
@@ -383,6 +517,7 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
     }
     sims.push_back(j);
     out.files.emplace_back("simulations/" + sc.name + ".csv", trace_csv(tr));
+    if (D) D->scenarios.push_back({sc.name, sc.reference_kind, tr});
   }
   R["simulations"] = sims;
 
@@ -423,8 +558,218 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
                        {"computation_delay", s.effects.computation_delay},
                        {"saturation", s.effects.saturation}, {"imu", s.effects.imu}}}}}};
     out.files.emplace_back("explaining/thesis_gain_step.csv", trace_csv(tr));
+    if (D) {
+      D->thesis_gain_step = tr;
+      D->thesis_gain_zero = tz;
+    }
     out.files.emplace_back("explaining/thesis_gain_zero_reference.csv", trace_csv(tz));
   }
+
+  // ---- 9a. can the specs be met on the simulated rig? (settling, overshoot of a step) ----
+  // A physical bound first (saturated authority, latency), then the sensor's floor, then a search
+  // over the LQI's Bryson maxima on the simulated rig itself.
+  Json spec_check;
+  Eigen::Matrix2d tuned_Kx = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d tuned_Ki = Eigen::Vector2d::Zero();
+  std::string tuned_what;
+  {
+    const double kDeg = 180.0 / kPi;
+    const double A = std::abs(s.comparison_step_deg);
+    const double band = 0.02, os = s.overshoot_percent / 100.0;
+    const double Ts = s.controller_sample_time_s;
+    // the reference switches just after the step time, so the law sees it one sample later; a
+    // computation delay adds one more sample before the motors get it
+    const double latency = Ts * (1.0 + (s.effects.computation_delay ? 1.0 : 0.0));
+    const double lo = s.min_signal_us, hi = s.max_signal_us;
+    auto F = [&](const models::ThrustLine& m, double u) { return models::rig_commanded_thrust_N(m, rig.plant, u); };
+    double a_up = kDeg * s.arm_length_m * (F(P.motor4, hi) - F(P.motor2, lo)) / Jx;
+    double a_down = kDeg * s.arm_length_m * (F(P.motor2, hi) - F(P.motor4, lo)) / Jx;
+    if (s.comparison_step_deg < 0) std::swap(a_up, a_down);
+    const double kf = s.effects.friction ? s.plant.viscous_friction_N_m_s_per_rad / Jx : 0.0;
+    const bool bounded = s.effects.saturation && a_up > 0.0 && a_down > 0.0;
+    auto bound = [&](double amp) {
+      return latency + min_transfer_time_s(amp, a_up, a_down, kf, band, os);
+    };
+    const double T_min = bounded ? bound(A) : latency;
+    double A_max = std::numeric_limits<double>::infinity();
+    if (bounded) {
+      double l = 0.0, h = 360.0;
+      if (bound(h) > s.settling_time_s) {
+        for (int i = 0; i < 100; ++i) {
+          const double m = 0.5 * (l + h);
+          (bound(m) <= s.settling_time_s ? l : h) = m;
+        }
+        A_max = l;
+      }
+    }
+    // The complementary filter's steady error from an uncalibrated gyro bias b:
+    // a = w(a + b·Ts) + (1 − w)·a_acc  ⇒  a − a_acc = w·b·Ts/(1 − w). A law that nulls the measured
+    // error leaves the true angle off by this much; the 2 % band must be wider.
+    const double w = rig.imu.gyro_weight;
+    const double sensor_error = rig.imu.enabled && w < 1.0 ? w * rig.imu.gyro_bias_deg_s * Ts / (1.0 - w) : 0.0;
+    const double A_min = std::abs(sensor_error) / band;
+    const bool window = A_min < A_max;
+    const double A_ok = window ? (std::isfinite(A_max) ? 0.5 * (A_min + A_max) : std::max(A, A_min * 2.0)) : 0.0;
+
+    // The search: sampled-data LQI (integral of r − angle) with reference feedforward K_x(:,1)·r
+    // and conditional anti-windup, for each triple of Bryson maxima, on the simulated rig.
+    const double t0 = s.comparison_step_time_s;
+    auto trial = [&](double amp, double qa, double qr, double qi, Eigen::Matrix2d* Kx_out, Eigen::Vector2d* Ki_out) {
+      Matrix Q = Matrix::Zero(3, 3);
+      Q(0, 0) = 1.0 / (qa * qa);
+      Q(1, 1) = 1.0 / (qr * qr);
+      Q(2, 2) = 1.0 / (qi * qi);
+      const auto d = design::lqi_sampled(physdeg, Ts, Q, s.lqi_R);
+      const Eigen::Matrix2d Kx = d.Kx;
+      const Eigen::Vector2d Ki = d.Ki.col(0);
+      if (Kx_out) *Kx_out = Kx;
+      if (Ki_out) *Ki_out = Ki;
+      sim::IntegralStateFeedbackLaw law(Kx, Ki, Kx.col(0), s.base_signal_us,
+                                        s.effects.saturation ? Eigen::Vector2d(lo, hi) : Eigen::Vector2d(0.0, 0.0));
+      sim::RigLoopOptions lo2 = rig.loop;
+      lo2.duration_s = t0 + s.comparison_duration_s;
+      const double sgn = s.comparison_step_deg < 0 ? -1.0 : 1.0;
+      const auto tr = sim::simulate_rig(P, rig.plant, rig.imu, law, sim::step_reference(sgn * amp, t0), lo2);
+      lti::DataStepInfoOptions o;
+      o.step_time_s = t0;
+      o.y_initial = 0.0;       // the reference before the step
+      o.y_final = sgn * amp;   // and after it: the spec is on tracking, offsets included
+      SpecTrial t{qa, qr, qi, lti::step_info(tr.t_s, tr.angle_deg, o), peak_command_us(tr, s.base_signal_us)};
+      return t;
+    };
+    auto meets = [&](const lti::StepInfo& si) {
+      return si.settling_time_s && si.overshoot_percent && *si.settling_time_s <= s.settling_time_s &&
+             *si.overshoot_percent <= s.overshoot_percent;
+    };
+    // How far from the specs: the larger of settling/spec and overshoot/spec (≤ 1 meets both).
+    auto score = [&](const lti::StepInfo& si) {
+      const double st = si.settling_time_s ? *si.settling_time_s / s.settling_time_s : 1e9;
+      const double ov = si.overshoot_percent ? *si.overshoot_percent / std::max(1e-9, s.overshoot_percent) : 1e9;
+      return std::max(st, ov);
+    };
+    std::size_t failed_designs = 0;
+    auto search = [&](double amp) {
+      std::optional<SpecTrial> best;
+      std::size_t n = 0, met = 0;
+      for (double qa : s.lqi_search.angle_max_deg)
+        for (double qr : s.lqi_search.rate_max_deg_s)
+          for (double qi : s.lqi_search.integral_max_deg_s) {
+            SpecTrial t;
+            try {
+              t = trial(amp, qa, qr, qi, nullptr, nullptr);
+            } catch (const NumericalError&) {
+              ++failed_designs;  // the Riccati solver gave up on this weighting: not a candidate
+              continue;
+            }
+            ++n;
+            met += meets(t.info);
+            if (!best || score(t.info) < score(best->info)) best = t;
+          }
+      return std::make_tuple(best, n, met);
+    };
+    auto trial_json = [&](const SpecTrial& t, double amp) {
+      return Json{{"step_deg", amp},
+                  {"bryson_max", {{"angle_deg", t.angle_max_deg}, {"rate_deg_s", t.rate_max_deg_s},
+                                  {"integral_deg_s", t.integral_max_deg_s}}},
+                  {"stepinfo", stepinfo_json(t.info)},
+                  {"peak_command", t.peak_command_us},
+                  {"meets_specs", meets(t.info)}};
+    };
+    const auto [best_A, n_A, met_A] = search(A);
+    Json rows = Json::array();
+    auto row = [&](const std::string& check, double value, double limit, bool met) {
+      rows.push_back({{"check", check}, {"value", value}, {"limit", limit}, {"met", met}});
+    };
+    spec_check["step_deg"] = s.comparison_step_deg;
+    spec_check["settling_time_spec_s"] = s.settling_time_s;
+    spec_check["overshoot_spec_percent"] = s.overshoot_percent;
+    spec_check["latency_s"] = latency;
+    spec_check["max_acceleration_towards_deg_s2"] = a_up;
+    spec_check["max_braking_deg_s2"] = a_down;
+    spec_check["min_settling_time_s"] = bounded ? Json(T_min) : Json(nullptr);
+    spec_check["min_settling_time_note"] =
+        "time-optimal (bang-bang at the saturation limits) from rest into the 2 % band without passing the "
+        "overshoot limit, plus the sampling and computation latency; the motor lag is ignored, so every law "
+        "is slower";
+    spec_check["max_step_for_settling_deg"] = std::isfinite(A_max) ? Json(A_max) : Json(nullptr);
+    spec_check["sensor_error_deg"] = sensor_error;
+    spec_check["min_step_for_band_deg"] = A_min;
+    spec_check["search"] = {{"designs", n_A}, {"meeting_specs", met_A}, {"failed_designs", failed_designs}};
+    if (best_A) spec_check["best_at_step"] = trial_json(*best_A, A);
+    row(fmt::format("lower bound on the settling time of a {:g}° step [s]", A), T_min, s.settling_time_s,
+        T_min <= s.settling_time_s);
+    row("sensor error from the gyro bias [deg] vs the 2 % band", std::abs(sensor_error), band * A,
+        std::abs(sensor_error) < band * A);
+    if (best_A && best_A->info.settling_time_s)
+      row("best LQI found: settling time [s]", *best_A->info.settling_time_s, s.settling_time_s,
+          *best_A->info.settling_time_s <= s.settling_time_s);
+    if (best_A && best_A->info.overshoot_percent)
+      row("best LQI found: overshoot [%]", *best_A->info.overshoot_percent, s.overshoot_percent,
+          *best_A->info.overshoot_percent <= s.overshoot_percent);
+    const bool feasible = T_min <= s.settling_time_s && std::abs(sensor_error) < band * A;
+    spec_check["feasible"] = feasible;
+    spec_check["met"] = met_A > 0;
+    std::string expl = fmt::format(
+        "A {:g}° step cannot settle within {:g} s on this rig: ", A, s.settling_time_s);
+    if (feasible) expl = fmt::format("A {:g}° step could settle within {:g} s on this rig by the bound below; ", A, s.settling_time_s);
+    std::vector<std::string> why;
+    if (bounded)
+      why.push_back(fmt::format(
+          "with the signals saturated at [{:g}, {:g}] µs the motors accelerate the bar by at most {:.0f} deg/s² "
+          "towards the target and brake it by {:.0f} deg/s² (the thrust curves' intercepts make these differ), so "
+          "even bang-bang control with instantaneous thrust needs {:.3f} s (including {:.3f} s of sampling and "
+          "computation latency) to enter the 2 % band without exceeding {:g} % overshoot; a {:g} s settling "
+          "is possible only for steps up to {:.1f}°, before counting the {:g} s motor lag",
+          lo, hi, a_up, a_down, T_min, latency, s.overshoot_percent, s.settling_time_s, A_max,
+          s.plant.motor_time_constant_s));
+    if (sensor_error != 0.0)
+      why.push_back(fmt::format(
+          "the uncalibrated gyro bias of {:g} deg/s makes the complementary filter read {:.3f}° off in steady "
+          "state (w·b·Ts/(1 − w)), which no law using that reading can remove; the 2 % band is narrower than "
+          "this for steps below {:.1f}°",
+          rig.imu.gyro_bias_deg_s, sensor_error, A_min));
+    expl += why.empty() ? std::string("no physical bound applies") : why[0];
+    for (std::size_t i = 1; i < why.size(); ++i) expl += "; " + why[i];
+    expl += ". ";
+    if (best_A && best_A->info.settling_time_s && best_A->info.overshoot_percent)
+      expl += fmt::format(
+          "Of {} LQI weightings tried on the simulated rig (Bryson maxima angle × rate × integral), {} meet both "
+          "specs at {:g}°; the closest settles in {:.3f} s with {:.2f} % overshoot (angle {:g}°, rate {:g} deg/s, "
+          "integral {:g} deg·s). These laws feed back only the filtered angle and the gyro rate; the motor "
+          "lag and the one-sample delay are outside their model.",
+          n_A, met_A, A, *best_A->info.settling_time_s, *best_A->info.overshoot_percent, best_A->angle_max_deg,
+          best_A->rate_max_deg_s, best_A->integral_max_deg_s);
+    if (window && A_ok > 0.0 && std::abs(A_ok - A) > 1e-9) {
+      const auto [best_ok, n_ok, met_ok] = search(A_ok);
+      spec_check["feasible_step_deg"] = A_ok;
+      spec_check["search_at_feasible_step"] = {{"designs", n_ok}, {"meeting_specs", met_ok}};
+      if (best_ok) {
+        spec_check["best_at_feasible_step"] = trial_json(*best_ok, A_ok);
+        if (best_ok->info.settling_time_s && best_ok->info.overshoot_percent) {
+          row(fmt::format("best LQI at a {:.1f}° step: settling time [s]", A_ok), *best_ok->info.settling_time_s,
+              s.settling_time_s, *best_ok->info.settling_time_s <= s.settling_time_s);
+          row(fmt::format("best LQI at a {:.1f}° step: overshoot [%]", A_ok), *best_ok->info.overshoot_percent,
+              s.overshoot_percent, *best_ok->info.overshoot_percent <= s.overshoot_percent);
+          expl += fmt::format(
+              " At a {:.1f}° step (inside the window the bounds leave) {} of {} meet both; the closest settles in "
+              "{:.3f} s with {:.2f} % overshoot.",
+              A_ok, met_ok, n_ok, *best_ok->info.settling_time_s, *best_ok->info.overshoot_percent);
+        }
+      }
+    } else if (!window) {
+      expl += fmt::format(" No step size satisfies both bounds (sensor floor {:.1f}° > saturation limit {:.1f}°).",
+                          A_min, A_max);
+    }
+    spec_check["explanation"] = expl;
+    spec_check["rows"] = rows;
+    if (best_A) {
+      trial(A, best_A->angle_max_deg, best_A->rate_max_deg_s, best_A->integral_max_deg_s, &tuned_Kx, &tuned_Ki);
+      tuned_what = fmt::format("the LQI closest to the specs on the rig at {:g}° (Bryson maxima angle {:g}°, rate "
+                               "{:g} deg/s, integral {:g} deg·s), reference feedforward K_x(:,1) r",
+                               A, best_A->angle_max_deg, best_A->rate_max_deg_s, best_A->integral_max_deg_s);
+    }
+  }
+  R["spec_check"] = spec_check;
 
   // ---- 9. controllers compared on the same rig ----
   Json table = Json::array();
@@ -477,6 +822,13 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
                            s.effects.saturation ? Eigen::Vector2d(s.min_signal_us, s.max_signal_us)
                                                 : Eigen::Vector2d(0.0, 0.0))});
     }
+    if (!tuned_what.empty()) {
+      specs.push_back({"lqi_tuned", tuned_what,
+                       std::make_unique<sim::IntegralStateFeedbackLaw>(
+                           tuned_Kx, tuned_Ki, Eigen::Vector2d(tuned_Kx.col(0)), s.base_signal_us,
+                           s.effects.saturation ? Eigen::Vector2d(s.min_signal_us, s.max_signal_us)
+                                                : Eigen::Vector2d(0.0, 0.0))});
+    }
     specs.push_back({"pid_firmware", "the firmware's commented-out PID (kp, ki, kd per sample)",
                      std::make_unique<sim::PidLaw>(s.pid_kp, s.pid_ki, s.pid_kd, s.base_signal_us)});
     // The same laws with every effect off: the linear sampled-data loop (small-signal metrics).
@@ -513,6 +865,10 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
       if (ls.name == "lqi") row["K"] = matrix(lqi.K);
       table.push_back(row);
       out.files.emplace_back("comparison/" + ls.name + ".csv", trace_csv(tr));
+      if (D) {
+        D->comparison.push_back({ls.name, ls.description, tr});
+        D->comparison_linear.push_back({ls.name, ls.description, tl});
+      }
     }
   }
   R["comparison"] = table;
@@ -612,13 +968,36 @@ StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) {
         {"thesis_fit_percent", s.measured_fit_percent},
         {"stepinfo_measured", steps}};
     const Vector yr = y_rig.size() == n ? y_rig : Vector(Vector::Zero(n));
+    if (D) {
+      D->log_t_s = stdv(time);
+      D->log_reference_deg = stdv(r);
+      D->log_angle_deg = stdv(angle);
+      D->log_model_thesis_deg = stdv(y_thesis);
+      D->log_model_rig_deg = stdv(yr);
+    }
     out.files.emplace_back("validation.csv", csv({"t_s", "reference_deg", "measured_deg", "model_thesis_deg", "model_rig_deg"},
                                                  {&time, &r, &angle, &y_thesis, &yr}));
   }
   return out;
 }
 
-StudyOutput run_rig_1dof(const io::ConfigNode& root) { return run_rig_1dof_study(load_rig_1dof(root)); }
+}  // namespace
+
+StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) { return run_study(s, nullptr); }
+
+StudyOutput run_rig_1dof_study(const Rig1DofStudy& s, const RigRunOptions& options) {
+  if (!options.report) return run_study(s, nullptr);
+  RigReportData D;
+  StudyOutput out = run_study(s, &D);
+  add_rig_1dof_report(s, D, out);
+  return out;
+}
+
+StudyOutput run_rig_1dof(const io::ConfigNode& root) {
+  RigRunOptions o;
+  o.report = true;
+  return run_rig_1dof_study(load_rig_1dof(root), o);
+}
 
 std::string make_synthetic_log(const Rig1DofStudy& s) {
   // The design (as the study computes it) and the law that ran on the "rig".
@@ -663,8 +1042,9 @@ std::string make_synthetic_log(const Rig1DofStudy& s) {
                                     sim::firmware_schedule(25.0), lo);
   std::string text;
   text += "# SYNTHETIC experiment log, NOT measured: made by quadlab's rig simulator (`quadlab rig-log`)\n";
+  // The study file by its name only, so that the log is byte-identical wherever it is regenerated.
   text += fmt::format("# from {} with every effect on, sensor noise, seed {}, inertia x{}, friction {} N m s/rad,\n",
-                      s.source, s.synthetic.seed, s.synthetic.inertia_scale, s.synthetic.friction_N_m_s_per_rad);
+                      std::filesystem::path(s.source).filename().string(), s.synthetic.seed, s.synthetic.inertia_scale, s.synthetic.friction_N_m_s_per_rad);
   text += fmt::format("# law '{}'. The thesis's logs (impulso.txt, degrau.txt) are not published.\n", s.synthetic.law);
   text += "# Firmware serial format (Appendix B, monitor_serial): time s, r, PWM_4, PWM_2, gyro rate, angle\n";
   for (Eigen::Index k = 0; k < tr.t_s.size(); ++k) {

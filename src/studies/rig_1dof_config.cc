@@ -235,7 +235,7 @@ Rig1DofStudy load_rig_1dof(const io::ConfigNode& root) {
 
   // ---- comparison ----
   const io::ConfigNode cmp = root.at("comparison");
-  cmp.check_keys({"step_deg", "step_time_s", "duration_s", "lqr", "lqi", "pid"});
+  cmp.check_keys({"step_deg", "step_time_s", "duration_s", "lqr", "lqi", "lqi_search", "pid"});
   s.comparison_step_time_s = cmp.nonnegative_quantity("step_time_s", "s", 3.0);
   s.comparison_step_deg = cmp.quantity("step_deg", "deg", 25.0);
   s.comparison_duration_s = cmp.positive_quantity("duration_s", "s", 5.0);
@@ -248,6 +248,23 @@ Rig1DofStudy load_rig_1dof(const io::ConfigNode& root) {
     lqi.check_keys({"Q", "R"});
     s.lqi_Q = weight(lqi, "Q", 3);
     s.lqi_R = weight(lqi, "R", 2);
+    if (const auto srch = cmp.find("lqi_search")) {
+      srch->check_keys({"angle_max_deg", "rate_max_deg_s", "integral_max_deg_s"});
+      auto list = [&](const char* key, std::vector<double>& out, const char* unit) {
+        const auto node = srch->find(key);
+        if (!node) return;
+        out.clear();
+        for (const auto& e : node->elements()) {
+          const double v = e.as_number();
+          if (!(v > 0.0) || !std::isfinite(v)) e.fail(fmt::format("must be a positive number of {}, got {}", unit, e.as_string()));
+          out.push_back(v);
+        }
+        if (out.empty()) node->fail("must list at least one value");
+      };
+      list("angle_max_deg", s.lqi_search.angle_max_deg, "degrees");
+      list("rate_max_deg_s", s.lqi_search.rate_max_deg_s, "deg/s");
+      list("integral_max_deg_s", s.lqi_search.integral_max_deg_s, "deg s");
+    }
     const io::ConfigNode pid = cmp.at("pid");
     pid.check_keys({"kp", "ki", "kd"});
     s.pid_kp = pid.number("kp");

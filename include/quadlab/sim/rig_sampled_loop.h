@@ -157,4 +157,12 @@ RigTrace simulate_rig(const models::Rig1DofParameters& p, const models::RigPlant
                       const models::Mpu6050Options& imu, RigLaw& law, const RigReference& r,
                       const RigLoopOptions& loop);
 
+/// The same loop writing into `trace`: its columns are resized only when their length differs
+/// from the run's, so repeated runs of one duration (Monte Carlo, parameter searches, the
+/// benchmark) allocate nothing and touch no fresh memory pages. Same results, bit for bit, as the
+/// returning overload; same exceptions (thrown before `trace` is modified).
+void simulate_rig(const models::Rig1DofParameters& p, const models::RigPlantOptions& plant,
+                  const models::Mpu6050Options& imu, RigLaw& law, const RigReference& r,
+                  const RigLoopOptions& loop, RigTrace& trace);
+
 }  // namespace quadlab::sim

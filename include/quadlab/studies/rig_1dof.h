@@ -15,6 +15,7 @@
 #include "quadlab/core/types.h"
 #include "quadlab/io/config.h"
 #include "quadlab/lti/c2d.h"
+#include "quadlab/lti/step_info.h"
 #include "quadlab/models/rig_1dof.h"
 #include "quadlab/sim/rig_sampled_loop.h"
 #include "quadlab/studies/registry.h"
@@ -104,6 +105,14 @@ struct Rig1DofStudy {
   // comparison
   Matrix lqr_Q, lqr_R, lqi_Q, lqi_R;
   double pid_kp = 3.5, pid_ki = 0.001, pid_kd = 2.3;
+  /// The LQI weightings tried against the specs on the simulated rig (results "spec_check"):
+  /// every combination of these Bryson maxima (Q = diag(1/max²)) with R = lqi_R.
+  struct LqiSearch {
+    std::vector<double> angle_max_deg = {0.5, 1, 2, 5};         ///< angle error [deg]
+    std::vector<double> rate_max_deg_s = {10, 20, 50, 100};     ///< rate [deg/s]
+    std::vector<double> integral_max_deg_s = {0.02, 0.05, 0.1, 0.2, 0.5, 1, 2};  ///< ∫(r − φ) [deg·s]
+  };
+  LqiSearch lqi_search;  ///< comparison.lqi_search in the study file
   double comparison_step_deg = 25.0, comparison_duration_s = 5.0, comparison_step_time_s = 3.0;
   // experiment (Quadro 7, practice)
   double measured_settling_s = 1.36, measured_peak_time_s = 0.61, measured_overshoot_percent = 50.0456,
@@ -113,14 +122,87 @@ struct Rig1DofStudy {
   RigSyntheticLogSpec synthetic;
 };
 
+/// The series the study's figures plot, gathered while the study runs (angles [deg], rates
+/// [deg/s], PWM signals [µs], times [s], thrust [N]). Filled by run_rig_1dof_study when a report
+/// is requested; add_rig_1dof_report draws it.
+struct RigReportData {
+  /// One motor's thrust-stand points and its least-squares line (Figures 12–13).
+  struct Motor {
+    std::string name;                ///< "motor4" / "motor2"
+    std::vector<double> signal_us;   ///< fitted points (rows, or group means when grouped)
+    std::vector<double> thrust_N;    ///< thrust of those points [N]
+    std::vector<double> residual_N;  ///< residual of each point against the line [N]
+    double slope_N_per_us = 0.0;     ///< fitted slope [N/µs]
+    double intercept_N = 0.0;        ///< fitted intercept [N]
+    double r2 = 0.0;                 ///< coefficient of determination
+  };
+  std::vector<Motor> motors;  ///< motor4, motor2
+  /// Open-loop (as published) responses to each input (Figure 14): time, impulse and step
+  /// responses of the angle [deg] to δ4 and δ2 (unit pulse / 1 µs step).
+  std::vector<double> open_t_s, open_impulse4, open_impulse2, open_step4, open_step2;
+  ComplexVector open_loop_poles;          ///< as-published plant (double integrator)
+  ComplexVector closed_loop_poles;        ///< A − BK of the design, as published
+  ComplexVector physical_closed_loop_poles;  ///< the thesis K on the physical plant [deg]
+  /// Continuous closed-loop responses of the design (Figure 15): time, unit step, impulse.
+  std::vector<double> closed_t_s, closed_step, closed_impulse;
+  lti::StepInfo closed_step_info;  ///< metrics of closed_step (markers)
+  /// The thesis K as published against the same K on the physical plant (linear, unit step).
+  std::vector<double> physical_step;
+  /// One discretization of the closed loop (Figure 16): its 25° step against the continuous one.
+  struct Discrete {
+    std::string method;                 ///< "tustin", "zoh"
+    double Ts = 0.0;                    ///< sample time [s]
+    std::vector<double> t_s, y_deg;     ///< discrete response at the samples
+    std::vector<double> continuous_deg; ///< continuous response interpolated at the samples
+    double mae = 0.0;                   ///< the thesis's error metric [deg]
+    std::optional<double> percent_error;  ///< MAE / mean |y| [%]
+    ComplexVector poles;                ///< z-plane poles
+  };
+  std::vector<Discrete> discrete;  ///< in study order (method, then sample time)
+  /// The continuous 25° step on the fine grid (Figure 16's reference curve).
+  std::vector<double> continuous_t_s, continuous_deg;
+  /// A simulated run of the rig with the name of the scenario or law that produced it.
+  struct Run {
+    std::string name;         ///< scenario or law name
+    std::string description;  ///< one line for legends and captions
+    sim::RigTrace trace;      ///< the sampled-data loop's log
+  };
+  std::vector<Run> scenarios;          ///< the study's scenarios (Figures 17–18)
+  std::vector<Run> comparison;         ///< each law on the simulated rig, step at step_time_s
+  std::vector<Run> comparison_linear;  ///< each law on the ideal (effects off) sampled loop
+  sim::RigTrace thesis_gain_step;      ///< the thesis law on the rig, step (explaining)
+  sim::RigTrace thesis_gain_zero;      ///< the thesis law on the rig at zero reference
+  /// Validation against the log (Figure 19); empty when the study has no log.
+  std::vector<double> log_t_s, log_reference_deg, log_angle_deg, log_model_thesis_deg,
+      log_model_rig_deg;
+};
+
+/// What run_rig_1dof_study produces besides results.json and the CSV series.
+struct RigRunOptions {
+  /// Render the figures (figures/*.svg|png|csv through gnuplot) and report.html. Off by
+  /// default: the firmware generator runs the study for its design only.
+  bool report = false;
+};
+
 /// Parses and validates the whole study file, reading the data files it names (paths relative to
 /// the study file). Throws InputError "FILE:LINE:COL: field ..." on any problem.
 Rig1DofStudy load_rig_1dof(const io::ConfigNode& root);
 
-/// Runs every step and returns results.json plus the time-series CSV files.
+/// Runs every step and returns results.json plus the time-series CSV files (no figures).
 StudyOutput run_rig_1dof_study(const Rig1DofStudy& study);
 
-/// The registry entry: load_rig_1dof + run_rig_1dof_study.
+/// Runs every step; with `options.report` also the figures and report.html
+/// (add_rig_1dof_report). Throws as load_rig_1dof for bad data, NumericalError if gnuplot fails.
+StudyOutput run_rig_1dof_study(const Rig1DofStudy& study, const RigRunOptions& options);
+
+/// Renders the study's figures from `data` (SVG + PNG + CSV under figures/, named fig12_… as the
+/// thesis numbers them, see docs/study-rig-1dof.md) and report.html from `out.results`, and
+/// appends them to `out.files`. Rendering happens in a private temporary directory, so nothing is
+/// written until the whole study has succeeded. The study file `study.source` is echoed in the
+/// report. Throws NumericalError if gnuplot fails (report::render_figure).
+void add_rig_1dof_report(const Rig1DofStudy& study, const RigReportData& data, StudyOutput& out);
+
+/// The registry entry: load_rig_1dof + run_rig_1dof_study with the report.
 StudyOutput run_rig_1dof(const io::ConfigNode& root);
 
 /// A synthetic experiment log in the firmware's serial format (tab-separated, no header: time s,

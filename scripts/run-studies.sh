@@ -31,7 +31,7 @@ done
 
 echo "quadlab: rig-1dof study (thesis 000)"
 "$bin" run "$here/examples/rig-1dof/study.yaml" --out "$out/rig-1dof" > /dev/null
-echo "  wrote $out/rig-1dof/results.json"
+echo "  wrote $out/rig-1dof/results.json, report.html, figures/ (Figures 12-19, SVG+PNG+CSV)"
 
 echo "quadlab: hover-6dof study (thesis 001)"
 "$bin" run "$here/examples/hover-6dof/study.yaml" --out "$out/hover-6dof" > /dev/null

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/cli_runner.h"
+#include "report/figure_check.h"
 
 namespace quadlab::testing {
 namespace {
@@ -81,6 +82,33 @@ TEST(CliRig, StudyRunsAndWritesResultsAndSeries) {
   const std::string csv = slurp(s.out + "/simulations/firmware_schedule.csv");
   EXPECT_EQ(csv.rfind("t_s,reference_deg,angle_deg", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 302);
+  // Figures (SVG + PNG + CSV, issue 6) and the self-contained report.
+  for (const char* stem : {"fig12_motor_curves", "fig13_fit_lines", "fig14_open_loop", "pole_zero_maps",
+                           "fig15_closed_loop", "published_vs_physical", "fig16_discrete",
+                           "fig17_manual_disturbances", "fig18_reference_schedule", "fig19_schedule_response",
+                           "fig19_log_vs_model", "controllers_compared"}) {
+    EXPECT_EQ(figure_files_problem(fs::path(s.out) / "figures" / stem), "") << stem;
+  }
+  const std::string html = slurp(s.out + "/report.html");
+  EXPECT_NE(html.find("Can the specs be met on the rig?"), std::string::npos);
+  EXPECT_NE(html.find("figures/fig16_discrete.png"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_FALSE(res["spec_check"]["feasible"].get<bool>());  // 25° in 0.3 s: beyond the saturated motors
+  EXPECT_GT(res["spec_check"]["min_settling_time_s"].get<double>(), 0.3);
+}
+
+TEST(CliRig, RigLogIsByteReproducible) {
+  const std::string dir = temp_dir();
+  const std::string study = source_path("examples/rig-1dof/study.yaml");
+  for (const char* f : {"a.tsv", "b.tsv"}) {
+    const auto r = run_cli("rig-log " + study + " --out " + dir + "/" + f);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string a = slurp(dir + "/a.tsv");
+  EXPECT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == slurp(dir + "/b.tsv"));
+  EXPECT_TRUE(a == slurp(source_path("examples/rig-1dof/synthetic_log.tsv")))
+      << "the shipped synthetic log differs from a regeneration";
 }
 
 void expect_input_error(const StudyCopy& s, const std::vector<std::string>& parts) {

@@ -107,7 +107,7 @@ std::string pretty_name(const std::string& law) {
       {"pole_placement_physical", "pole placement (physical plant)"},
       {"lqr", "LQR"},
       {"lqi", "LQI"},
-      {"lqi_tuned", "LQI (tuned, prefilter)"},
+      {"lqi_tuned", "LQI (weights searched on the rig)"},
       {"integral_pole_placement", "integral pole placement"},
       {"pid_firmware", "PID (firmware)"}};
   const auto it = names.find(law);

@@ -5,7 +5,9 @@ each folder, read by tests/cli/bad_input_corpus_test.cc, which runs the real CLI
 
 Each case gives the command ("args", with {file} for the file and {out} for a fresh output
 directory), the expected exit code (2: the input is wrong; 1: well-formed but the computation
-cannot be trusted) and a fragment of the message on standard error. Study cases are run both with
+cannot be trusted) and a fragment of the message on standard error (or a list of fragments, all of which must occur:
+data file paths in messages are resolved against the study's directory, which differs between
+machines). Study cases are run both with
 `quadlab check` (validation only) and `quadlab run` (which must also leave {out} uncreated), unless
 "run_only" (the problem shows only when the design runs).
 
@@ -101,10 +103,12 @@ study("rig_scenario_unknown_reference.yaml", RIG, [("reference: {type: impulse,"
       "rig_scenario_unknown_reference.yaml:76:25: simulation.scenarios[1].reference.type must be one of step, impulse, schedule, got 'ramp'")
 study("rig_missing_data_file.yaml", RIG, [("data: ../../../examples/rig-1dof/thrust_motor4.csv",
                                            "data: no_such_thrust_data.csv")],
-      "rig_missing_data_file.yaml:14:11: motors.motor4.data: no_such_thrust_data.csv: cannot open")
+      ["rig_missing_data_file.yaml:14:11: motors.motor4.data: ",
+       "no_such_thrust_data.csv: cannot open file for reading: No such file or directory"])
 study("rig_data_file_garbage.yaml", RIG, [("data: ../../../examples/rig-1dof/thrust_motor4.csv",
                                            "data: ../tables/non_numeric_cell.csv")],
-      "rig_data_file_garbage.yaml:14:11: motors.motor4.data: ../tables/non_numeric_cell.csv:3: column 'x' (field 3): 'abc' is not a number")
+      ["rig_data_file_garbage.yaml:14:11: motors.motor4.data: ",
+       "tables/non_numeric_cell.csv:3: column 'x' (field 3): 'abc' is not a number"])
 study("rig_duplicate_key.yaml", RIG, [("  overshoot_percent: 1\n", "  overshoot_percent: 1\n  settling_time_s: 0.5\n")],
       "rig_duplicate_key.yaml:32:3: duplicate key 'settling_time_s' (first at line 30)")
 study("rig_bad_yaml_syntax.yaml", RIG, [("methods: [tustin, zoh]", "methods: [tustin, zoh")],
@@ -118,7 +122,7 @@ study("rig_lqr_R_indefinite.yaml", RIG, [("R: [0.0001, 0.0001]     #", "R: [0.00
 study("rig_log_time_backwards.yaml", RIG + "validation:\n  log: ../tables/time_backwards.tsv\n  format: firmware\n",
       [], "time_backwards.tsv", run_only=True)
 study("rig_missing_log_file.yaml", RIG + "validation:\n  log: no_such_log.tsv\n  format: firmware\n",
-      [], "rig_missing_log_file.yaml:108:8: validation.log: cannot open 'no_such_log.tsv'")
+      [], ["rig_missing_log_file.yaml:112:8: validation.log: cannot open '", "no_such_log.tsv'"])
 raw_study("no_study_key.yaml", "title: a file without its study key\nrig: {arm_length_m: 0.21}\n",
           "the study file needs a top-level 'study:' key (one of rig-1dof, hover-6dof)")
 raw_study("empty_study.yaml", "", "the study file needs a top-level 'study:' key")
@@ -130,11 +134,11 @@ raw_study("binary_garbage.yaml", bytes(range(0, 256)).decode("latin-1"), "binary
 study("hover_negative_mass.yaml", HOVER, [("mass_kg: 1.03", "mass_kg: -1.03")],
       "hover_negative_mass.yaml:8:12: vehicle.mass_kg must be a positive number of kilograms, got -1.03")
 study("hover_unknown_channel.yaml", HOVER, [("channels: [phi, theta, psi, x, y, z]", "channels: [phi, tehta, psi, x, y, z]")],
-      "hover_unknown_channel.yaml:53:19: scenarios.channels[1] unknown channel 'tehta' (expected one of phi, theta, psi, x, y, z); did you mean 'theta'?")
+      "hover_unknown_channel.yaml:65:19: scenarios.channels[1] unknown channel 'tehta' (expected one of phi, theta, psi, x, y, z); did you mean 'theta'?")
 study("hover_rotor_cannot_hover.yaml", HOVER, [("max_speed_rad_s: 750 ", "max_speed_rad_s: 400 ")],
       "hover_rotor_cannot_hover.yaml:23:20: rotors.max_speed_rad_s (400 rad/s) must be above the hover rotor speed")
 study("hover_step_too_slow.yaml", HOVER, [("dt_s: 0.001 ", "dt_s: 0.1   ")],
-      "hover_step_too_slow.yaml:50:9: simulation.dt_s must be at most 0.01 s")
+      "hover_step_too_slow.yaml:62:9: simulation.dt_s must be at most 0.01 s")
 study("hover_bryson_wrong_length.yaml", HOVER, [("max_inputs: [2, 10, 1]", "max_inputs: [2, 10]")],
       "hover_bryson_wrong_length.yaml:41:17: loops.attitude.max_inputs must have 3 entries, got 2")
 study("hover_bryson_zero_maximum.yaml", HOVER, [("max_states: [1000, 2.7777777777777777, 0.1]",

@@ -52,9 +52,12 @@ std::set<std::string> listed(const nlohmann::json& exp) {
 void expect_outcome(const CliResult& r, const nlohmann::json& c, const std::string& what) {
   const int code = c.at("exit_code").get<int>();
   EXPECT_EQ(r.exit_code, code) << what << "\nstderr: " << r.err;
-  EXPECT_NE(r.err.find(c.at("message").get<std::string>()), std::string::npos)
-      << what << ": expected the message to contain '" << c.at("message").get<std::string>()
-      << "'\nstderr: " << r.err;
+  // "message": one fragment, or a list of fragments that must all occur.
+  const auto& m = c.at("message");
+  for (const auto& f : m.is_array() ? m : nlohmann::json::array({m})) {
+    EXPECT_NE(r.err.find(f.get<std::string>()), std::string::npos)
+        << what << ": expected the message to contain '" << f.get<std::string>() << "'\nstderr: " << r.err;
+  }
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << what << "\n" << r.err;
   EXPECT_EQ(r.err.find("Sanitizer"), std::string::npos) << what << "\n" << r.err;
   EXPECT_TRUE(r.out.empty()) << what << ": printed a result on failure: " << r.out;

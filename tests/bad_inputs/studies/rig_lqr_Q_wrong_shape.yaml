@@ -95,6 +95,10 @@ comparison:                 # every law on the same simulated rig (all effects o
   lqi:                      # states [angle, rate, integral of (r - angle)]
     Q: [0.04, 0.0004, 0.25] # 1/(5 deg)^2, 1/(50 deg/s)^2, 1/(2 deg s)^2
     R: [0.0001, 0.0001]
+  lqi_search:               # LQI weightings tried against the specs on the rig (results: spec_check)
+    angle_max_deg: [0.5, 1, 2, 5]
+    rate_max_deg_s: [10, 20, 50, 100]
+    integral_max_deg_s: [0.02, 0.05, 0.1, 0.2, 0.5, 1, 2]
   pid: {kp: 3.5, ki: 0.001, kd: 2.3}   # the firmware's commented-out PID
 
 experiment:                 # what the thesis measured (Quadro 7, section 4.8)

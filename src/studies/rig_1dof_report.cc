@@ -95,12 +95,6 @@ std::vector<double> scaled(const std::vector<double>& v, double k) {
   return o;
 }
 
-std::vector<double> shifted(const std::vector<double>& v, double d) {
-  std::vector<double> o(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) o[i] = v[i] + d;
-  return o;
-}
-
 std::string pretty_name(const std::string& law) {
   static const std::map<std::string, std::string> names = {
       {"pole_placement_thesis", "pole placement (thesis K)"},

@@ -276,7 +276,19 @@ RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<c
     if (care_sign(H, n, Y, sign_steps) && finish(alpha * Y).empty()) {
       sol.method = CareMethod::kSignFunction;
       sol.sign_iterations = sign_steps;
-      return sol;
+      if (sol.residual <= refine_above) return sol;
+      // Refinement did not bring the sign solution below the threshold (seen on a random
+      // 9-state problem: 3e-11): try the Schur method too and keep the smaller residual.
+      RiccatiSolution sign_sol = sol;
+      sol = RiccatiSolution{};
+      try {
+        if (finish(alpha * care_schur(H, n)).empty() && sol.residual < sign_sol.residual) {
+          sol.method = CareMethod::kSchur;
+          return sol;
+        }
+      } catch (const NumericalError&) {
+      }
+      return sign_sol;
     }
     sol = RiccatiSolution{};  // fall back to the Schur method, which diagnoses the failure
   }

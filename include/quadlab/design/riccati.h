@@ -51,8 +51,11 @@ struct RiccatiOptions {
   /// CARE: Newton refinement steps after the sign/Schur solution (each kept only if it helps).
   int max_refinement_steps = 2;
   /// CARE: no refinement step is taken once the relative residual is at or below this (values
-  /// below 4ε mean 4ε, i.e. refine to rounding level as the Schur method always did).
-  double refinement_threshold = 1e-14;
+  /// below 4ε mean 4ε, i.e. refine to rounding level as the Schur method always did). The
+  /// default 1e-12 is above the residual floor of n ≈ 16 problems (≈ 1e-13: from the sign
+  /// solution's 1.3e-13 two Newton steps reach only 7.9e-14 on bench/design_bench.cc's plant, at
+  /// more than the cost of the sign iteration itself); less accurate solutions are refined.
+  double refinement_threshold = 1e-12;
   /// CARE: scale Q̄ and G to equal Frobenius norms before forming the Hamiltonian.
   bool scale = true;
   /// DARE: maximum number of doubling steps.

@@ -92,3 +92,20 @@ add_test(NAME report.browser.hover_index
                  --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots ${QUADLAB_HOVER_REPORT_DIR}/index.html)
 set_tests_properties(report.browser.hover_index PROPERTIES
   FIXTURES_REQUIRED "report_hover_index" SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)
+
+# The bundled rig-1dof study's report (issue 6): the study as shipped (a few seconds), its 14
+# figures and report.html rendered in headless Chromium.
+set(QUADLAB_RIG_REPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/rig_out)
+add_test(NAME report.rig.generate
+         COMMAND $<TARGET_FILE:quadlab_cli> run ${PROJECT_SOURCE_DIR}/examples/rig-1dof/study.yaml
+                 --out ${QUADLAB_RIG_REPORT_DIR}/rig-1dof)
+set_tests_properties(report.rig.generate PROPERTIES
+  FIXTURES_SETUP report_rig LABELS report TIMEOUT 180)
+# 14 figures: thesis 12-19 (with the log comparison), pole-zero maps, published vs physical gains,
+# controllers compared, 25-degree step and impulse on the simulated rig.
+add_test(NAME report.browser.rig
+         COMMAND ${QUADLAB_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_browser_test.sh
+                 --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots --min-figures 14
+                 ${QUADLAB_RIG_REPORT_DIR}/rig-1dof/report.html)
+set_tests_properties(report.browser.rig PROPERTIES
+  FIXTURES_REQUIRED "report_rig" SKIP_RETURN_CODE 77 LABELS "report;browser" TIMEOUT 240)

@@ -8,6 +8,7 @@
 
 namespace quadlab::design {
 
+/// Bryson's-rule LQR weights: Q and R diagonal with the inverse squared maximum of each state/input.
 struct BrysonWeights {
   Matrix Q;  ///< n×n diagonal, 1/x_max² [1/unit²]
   Matrix R;  ///< m×m diagonal, 1/u_max² [1/unit²]

@@ -16,10 +16,13 @@
 
 namespace quadlab::design {
 
+/// The staircase form Tᵀ A T = [A_c A_cu; 0 A_u], Tᵀ B = [B_c; 0] of (A, B) (see the file comment).
 struct ControllabilityDecomposition {
   Eigen::Index n_controllable = 0;  ///< dimension of the controllable subspace
   Matrix T;                         ///< n×n orthogonal; first n_controllable columns span it
-  Matrix Ac, Acu, Au;               ///< blocks of TᵀAT (lower-left block is zero by construction)
+  Matrix Ac;   ///< controllable block of TᵀAT (n_controllable × n_controllable)
+  Matrix Acu;  ///< coupling block of TᵀAT (n_controllable × uncontrollable; lower-left is zero)
+  Matrix Au;   ///< uncontrollable block of TᵀAT
   Matrix Bc;                        ///< n_controllable × m block of TᵀB
   double tolerance = 0.0;           ///< singular values ≤ tolerance count as zero
 };
@@ -37,7 +40,7 @@ ControllabilityDecomposition controllability_decomposition(const Eigen::Ref<cons
 /// row echelon form (first nonzero entry 1), so that e.g. the attitude model's constant modes
 /// read vx − g·dθ and vy + g·dφ.
 struct UncontrollableMode {
-  Complex eigenvalue;
+  Complex eigenvalue;       ///< λ: the mode's eigenvalue (continuous: rate; discrete: multiplier)
   ComplexVector direction;  ///< w (n entries); real for a real eigenvalue
 };
 

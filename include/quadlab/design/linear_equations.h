@@ -12,24 +12,26 @@
 
 namespace quadlab::design {
 
+/// Dynamic-size complex matrix of the Schur-based solvers.
 using ComplexMatrix = Eigen::MatrixXcd;
 
 /// M = U·T·Uᴴ with U unitary and T upper triangular, reordered so that the eigenvalues for which
 /// `leading(λ)` is true occupy the first `n_leading` diagonal positions of T (their relative
 /// order is kept).
 struct OrderedSchur {
-  ComplexMatrix T;
-  ComplexMatrix U;
-  Eigen::Index n_leading = 0;
+  ComplexMatrix T;              ///< upper triangular Schur factor, selected eigenvalues first
+  ComplexMatrix U;              ///< unitary Schur vectors
+  Eigen::Index n_leading = 0;   ///< number of selected eigenvalues (leading diagonal entries of T)
 };
 
 /// Complex Schur form M = U·T·Uᴴ of a real square matrix: Eigen's RealSchur (real arithmetic),
 /// then each 2×2 block of complex-conjugate eigenvalues triangularized by one complex Givens
 /// rotation (the algorithm of MATLAB's rsf2csf). Throws NumericalError if QR does not converge.
 struct ComplexSchurOfReal {
-  ComplexMatrix T;
-  ComplexMatrix U;
+  ComplexMatrix T;  ///< upper triangular Schur factor
+  ComplexMatrix U;  ///< unitary Schur vectors
 };
+/// Computes the ComplexSchurOfReal of the real square matrix M (see the struct).
 ComplexSchurOfReal complex_schur_of_real(const Eigen::Ref<const Matrix>& M);
 
 /// Complex Schur form of the real square matrix M, reordered by `leading`.

@@ -22,6 +22,7 @@
 
 namespace quadlab::design {
 
+/// Result of lqi() and lqi_sampled(): the split gain and the LQR design it came from.
 struct LqiResult {
   Matrix K;    ///< m×(n+p) = [K_x K_i]
   Matrix Kx;   ///< m×n state gain
@@ -44,8 +45,12 @@ LqiResult lqi_sampled(const lti::StateSpace& continuous_plant, double Ts,
 /// Exact ZOH discretization of the continuous cost ∫ xᵀQx + uᵀRu + 2xᵀNu over one sample of
 /// ẋ = Ax + Bu (MATLAB's lqrd): returns Q_d (n×n), R_d (m×m), N_d (n×m).
 struct DiscreteCost {
-  Matrix Q, R, N;
+  Matrix Q;  ///< n×n state weight Q_d
+  Matrix R;  ///< m×m input weight R_d
+  Matrix N;  ///< n×m cross weight N_d
 };
+/// Computes the DiscreteCost of (A, B, Q, R, N) for sample time `Ts` [s] (see the struct).
+/// Throws InputError unless Ts is a positive finite number (sizes are not checked here).
 DiscreteCost discretize_cost(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
                              const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                              const Eigen::Ref<const Matrix>& N, double Ts);

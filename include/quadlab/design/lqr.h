@@ -25,8 +25,9 @@
 
 namespace quadlab::design {
 
+/// Options of lqr() and dlqr().
 struct LqrOptions {
-  RiccatiOptions riccati;
+  RiccatiOptions riccati;  ///< options of the Riccati solver (method, refinement, tolerances)
   /// Staircase rank tolerance (see controllability_decomposition); ≤ 0 for the default.
   double controllability_tol = 0.0;
   /// An uncontrollable eigenvalue with Re μ ≤ tol·max(1, ‖A‖) (continuous) or
@@ -34,6 +35,7 @@ struct LqrOptions {
   double marginal_tol = 1e-9;
 };
 
+/// Result of lqr() and dlqr(): the gain, the cost matrix, the closed-loop poles and diagnostics.
 struct LqrResult {
   Matrix K;                 ///< m×n gain, u = −Kx
   /// n×n cost matrix: J* = x₀ᵀSx₀. When uncontrollable modes are not strictly stable the cost of
@@ -42,10 +44,10 @@ struct LqrResult {
   Matrix S;
   ComplexVector poles;      ///< eig(A − BK), sorted (uncontrollable modes included, unchanged)
   double residual = 0.0;    ///< relative Riccati residual (max with the Sylvester residual)
-  std::vector<std::string> warnings;
-  std::vector<UncontrollableMode> uncontrollable_modes;
-  bool cost_on_controllable_subspace_only = false;
-  Eigen::Index n_controllable = 0;
+  std::vector<std::string> warnings;  ///< human-readable warnings (uncontrollable modes, cost caveats)
+  std::vector<UncontrollableMode> uncontrollable_modes;  ///< modes the staircase found uncontrollable
+  bool cost_on_controllable_subspace_only = false;  ///< S covers the controllable subspace only
+  Eigen::Index n_controllable = 0;  ///< dimension of the controllable subspace
 };
 
 /// Continuous LQR. `N` may be 0×0. Throws InputError on bad sizes/values, R not positive
@@ -55,6 +57,7 @@ struct LqrResult {
 LqrResult lqr(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
               const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
               const Eigen::Ref<const Matrix>& N, const LqrOptions& options = {});
+/// Continuous LQR without cross term (N = 0) and with default options.
 LqrResult lqr(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
               const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R);
 
@@ -62,6 +65,7 @@ LqrResult lqr(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>&
 LqrResult dlqr(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
                const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                const Eigen::Ref<const Matrix>& N, const LqrOptions& options = {});
+/// Discrete LQR without cross term (N = 0) and with default options.
 LqrResult dlqr(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
                const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R);
 

@@ -24,10 +24,10 @@
 
 namespace quadlab::design {
 
+/// Options of place() and acker().
 struct PlaceOptions {
-  /// KNV sweeps at most, and the relative change of |det X| that ends them.
-  int max_iterations = 100;
-  double convergence_tol = 1e-8;
+  int max_iterations = 100;       ///< KNV sweeps at most
+  double convergence_tol = 1e-8;  ///< relative change of |det X| that ends the KNV sweeps
   /// Rank tolerance for B (singular values ≤ tol·σ_max count as zero).
   double rank_tol = 1e-10;
   /// Poles closer than this (relative to max(1, |p|)) count as the same pole (multiplicity) and
@@ -38,14 +38,15 @@ struct PlaceOptions {
   double controllability_tol = 0.0;
 };
 
+/// Result of place() and acker(): the gain and the achieved poles.
 struct PlaceResult {
   Matrix K;                      ///< m×n gain, u = −Kx
   ComplexVector requested;       ///< the requested poles, sorted
   ComplexVector poles;           ///< achieved eig(A − BK), sorted
   double max_relative_error = 0; ///< max |achieved − requested| / max(1, |requested|) (matched)
-  Eigen::Index rank_B = 0;
+  Eigen::Index rank_B = 0;       ///< numerical rank of B (redundant inputs when < m)
   int iterations = 0;            ///< KNV sweeps (0 for the single-input method)
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;  ///< e.g. a large achieved-pole error or acker's conditioning
 };
 
 /// Places the closed-loop poles `poles` (n of them). Throws InputError if the count is not n,

@@ -16,6 +16,7 @@
 
 namespace quadlab::design {
 
+/// A type-1 servo u = −Kx + K_r·r and its closed loop (see the file comment).
 struct Type1Servo {
   Matrix K;            ///< m×n state gain
   Matrix Kr;           ///< m×p reference gain K·N_x
@@ -33,6 +34,7 @@ Type1Servo type1_servo(const lti::StateSpace& plant, const Eigen::Ref<const Matr
 /// Ã = [A 0; −Ts·C I], B̃ = [B; −Ts·D]; K_i then has the units of the continuous design.
 lti::StateSpace integral_augmentation(const lti::StateSpace& plant);
 
+/// An integral servo u = −K_x·x − K_i·d, d = ∫(r − y), designed by pole placement (file comment).
 struct IntegralServo {
   Matrix K;   ///< m×(n+p) = [K_x K_i]
   Matrix Kx;  ///< m×n

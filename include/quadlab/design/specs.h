@@ -13,6 +13,7 @@
 
 namespace quadlab::design {
 
+/// Options of poles_from_specs().
 struct SpecsOptions {
   double band = 0.02;             ///< settling band, fraction of the final value, 0 < band < 1
   int order = 2;                  ///< number of poles (≥ 2)
@@ -20,6 +21,7 @@ struct SpecsOptions {
   double extra_pole_spread = 0.1; ///< k-th extra pole at factor·(1 + spread·k)·ζωn
 };
 
+/// Result of poles_from_specs(): ζ, ωn, the poles and exact second-order figures as a check.
 struct SpecsResult {
   double zeta = 0.0;                  ///< damping ratio
   double wn_rad_s = 0.0;              ///< natural frequency [rad/s]

@@ -42,11 +42,11 @@ struct CampaignId {
 
 /// Everything the summary needs besides the run records (stored in every shard file).
 struct CampaignDefinition {
-  CampaignId id;
+  CampaignId id;  ///< identifies the campaign: study, study and uncertainty hashes, seed, runs
   io::Json uncertainty;                    ///< canonical JSON of the uncertainty section
-  std::vector<std::string> parameter_names;
+  std::vector<std::string> parameter_names;  ///< uncertain parameters, in study-file order
   std::vector<double> nominal_parameters;  ///< same order
-  std::vector<MetricInfo> metrics;
+  std::vector<MetricInfo> metrics;         ///< the scenario metrics recorded per run
   RunRecord nominal;                       ///< the nominal plant without noise (index −1)
   std::size_t worst_metric = 0;            ///< index in `metrics` that ranks the worst case
 };
@@ -87,9 +87,9 @@ io::Json shard_to_json(const CampaignDefinition& def, const Shard& shard, const 
 
 /// A shard file read back.
 struct ShardData {
-  CampaignDefinition def;
-  Shard shard;
-  std::vector<RunRecord> records;
+  CampaignDefinition def;          ///< the campaign the shard belongs to
+  Shard shard;                     ///< which shard (K of N)
+  std::vector<RunRecord> records;  ///< its runs, in run-index order
   std::string source;  ///< the file it came from (for messages)
 };
 

@@ -23,8 +23,11 @@ struct MetricSummary {
   std::size_t count = 0;   ///< runs with a finite value (the others are missing: diverged, never settled)
   double mean = 0.0;       ///< arithmetic mean, summed in run-index order
   double std = 0.0;        ///< sample standard deviation (n − 1 in the denominator; 0 when count < 2)
-  double min = 0.0, max = 0.0;
-  double p5 = 0.0, p50 = 0.0, p95 = 0.0;  ///< percentiles (percentile())
+  double min = 0.0;        ///< smallest finite value
+  double max = 0.0;        ///< largest finite value
+  double p5 = 0.0;         ///< 5th percentile (percentile())
+  double p50 = 0.0;        ///< median (percentile())
+  double p95 = 0.0;        ///< 95th percentile (percentile())
   long min_run = -1;       ///< run index of the minimum (the lowest such index on ties)
   long max_run = -1;       ///< run index of the maximum (the lowest such index on ties)
 };

@@ -40,7 +40,7 @@ enum class DistributionKind {
 
 /// One distribution, in the unit of its parameter.
 struct Distribution {
-  DistributionKind kind = DistributionKind::kNormal;
+  DistributionKind kind = DistributionKind::kNormal;  ///< normal or uniform
   double mean = 0.0;             ///< kNormal: mean
   double sigma = 0.0;            ///< kNormal: standard deviation (≥ 0; 0 = constant at the mean)
   double truncate_sigmas = 4.0;  ///< kNormal: samples beyond mean ± this·σ are redrawn
@@ -68,7 +68,7 @@ enum class HoverParameter {
 
 /// One uncertain parameter as written in the study file.
 struct UncertainParameter {
-  HoverParameter which = HoverParameter::kMass;
+  HoverParameter which = HoverParameter::kMass;  ///< the plant parameter it perturbs
   std::string key;        ///< the study-file key: "mass_kg", "Kf", ...
   bool per_rotor = false; ///< Kf, Km, thrust_offset_N: four independent draws (rotors 1–4)
   Distribution dist;      ///< in the unit of `key`
@@ -104,9 +104,9 @@ struct StabilityCriteria {
 /// The whole `uncertainty:` section, validated, in SI units.
 struct HoverUncertainty {
   std::vector<UncertainParameter> parameters;  ///< in file order
-  SensorNoise noise;
-  CampaignScenarios scenarios;
-  StabilityCriteria stability;
+  SensorNoise noise;              ///< noise on what the controller measures
+  CampaignScenarios scenarios;    ///< the scenarios each run simulates
+  StabilityCriteria stability;    ///< when a run counts as stable
   bool saturate_rotors = true;      ///< allocate through the rotor limits of the study
   std::string worst_case_metric;    ///< "scenario.metric"; empty = tracking RMS error, else first step's overshoot
 };

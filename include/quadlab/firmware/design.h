@@ -40,9 +40,9 @@ struct FirmwareDesign {
   Eigen::Vector2d k_int = Eigen::Vector2d::Zero();  ///< ki [µs/(rad·s)], enters as −ki·z; zero = no integrator
   Eigen::Vector2d base_us{1300.0, 1300.0};  ///< base signal [µs]
   double min_us = 1200.0;                   ///< saturation [µs]
-  double max_us = 1400.0;
+  double max_us = 1400.0;                   ///< saturation, upper limit [µs]
   double filter_alpha = 0.98;               ///< complementary filter weight of the gyro path
-  std::vector<ScheduleSegment> schedule = thesis_schedule();
+  std::vector<ScheduleSegment> schedule = thesis_schedule();  ///< reference schedule the firmware plays
   double arm_time_s = 5.0;                  ///< ESC arming time before the first step [s]
   double arm_pulse_us = 1000.0;             ///< pulse during arming (motors stopped) [µs]
   long serial_baud = 250000;                ///< log baud rate
@@ -51,14 +51,16 @@ struct FirmwareDesign {
 
 /// Timer1 plan of the generated firmware (prescaler 8 at 16 MHz: 0.5 µs ticks).
 struct TimingPlan {
-  static constexpr double kTicksPerUs = 2.0;
-  static constexpr double kCpuHz = 16e6;
+  static constexpr double kTicksPerUs = 2.0;  ///< Timer1 ticks per µs (prescaler 8)
+  static constexpr double kCpuHz = 16e6;      ///< ATmega328P clock [Hz]
   std::uint16_t sample_ticks = 0;        ///< Ts in ticks (Timer1 period, CTC TOP + 1)
   std::uint8_t frame_ticks = 0;          ///< control periods per ESC frame (⌈20 ms / Ts⌉)
   std::uint16_t pulse_offset_ticks = 0;  ///< pulse start after the tick: Ts − 2·max − 100 µs
   std::uint16_t arm_ticks = 0;           ///< control periods of arming
-  std::uint16_t arm_pulse_ticks = 0;
+  std::uint16_t arm_pulse_ticks = 0;     ///< arming pulse width in ticks
+  /// ESC frame period [s].
   double frame_period_s() const { return frame_ticks * sample_ticks / (kTicksPerUs * 1e6); }
+  /// Pulse start after the tick [s].
   double pulse_offset_s() const { return pulse_offset_ticks / (kTicksPerUs * 1e6); }
 };
 

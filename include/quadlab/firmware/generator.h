@@ -11,9 +11,10 @@
 
 namespace quadlab::firmware {
 
+/// One file of the generated Arduino sketch.
 struct SketchFile {
   std::string path;     ///< relative to the sketch folder
-  std::string content;
+  std::string content;  ///< the file's text
 };
 
 /// quadlab_gains.h for a design: namespace quadlab_gen with kSampleTicks, kFrameTicks,

@@ -20,25 +20,28 @@ namespace quadlab::firmware {
 
 /// One row per control step (the serial log's columns, plus the plant's true angle).
 struct LoopResponse {
-  std::vector<double> time_s;
-  std::vector<double> reference_deg;
-  std::vector<double> pwm4_us, pwm2_us;
+  std::vector<double> time_s;           ///< control step instants [s]
+  std::vector<double> reference_deg;    ///< reference r [deg]
+  std::vector<double> pwm4_us;          ///< signal of motor 4 (D3) [µs]
+  std::vector<double> pwm2_us;          ///< signal of motor 2 (D5) [µs]
   std::vector<double> rate_deg_s;       ///< the firmware's gyro rate
   std::vector<double> angle_est_deg;    ///< the firmware's filtered angle
   std::vector<double> angle_deg;        ///< the plant's angle at the sample instant
-  std::size_t size() const { return time_s.size(); }
+  std::size_t size() const { return time_s.size(); }  ///< number of rows
 };
 
+/// Which implementation of the control law the software-in-the-loop run uses.
 enum class LawPrecision {
   kFloatEmbedded,    ///< embedded::RigController, float (what the MCU runs)
-  kDoubleReference,  ///< the same equations in double with std::atan2/std::sqrt
+  kDoubleReference,  ///< the same equations in double with `std::atan2` and `std::sqrt`
 };
 
+/// Settings of simulate_sil().
 struct SilOptions {
   double duration_s = 60.0;       ///< simulated time from step 0 [s]
   double sensor_delay_s = 0.0;    ///< sensor read instant after the tick [s]
   double max_step_s = 5e-4;       ///< RK4 substep [s]
-  LawPrecision precision = LawPrecision::kFloatEmbedded;
+  LawPrecision precision = LawPrecision::kFloatEmbedded;  ///< float law (as on the MCU) or double
 };
 
 /// Runs ⌊duration/Ts⌋ + 1 steps. Throws InputError from plan_timing.
@@ -52,9 +55,15 @@ double rms_difference(const std::vector<double>& a, const std::vector<double>& b
 /// definitions): rise 10–90 % [s], overshoot [%], settling into ±2 % (last exit, interpolated) [s],
 /// peak value and its time [s]; times relative to t_step. Uses the samples with t_step ≤ t < t_end.
 struct StepMetrics {
-  double rise_time_s = 0, overshoot_percent = 0, settling_time_s = 0, peak = 0, peak_time_s = 0;
+  double rise_time_s = 0;        ///< 10–90 % rise time [s]
+  double overshoot_percent = 0;  ///< overshoot [% of the step]
+  double settling_time_s = 0;    ///< last exit from the ±2 % band [s]
+  double peak = 0;               ///< peak value (unit of y)
+  double peak_time_s = 0;        ///< time of the peak [s]
   double final_value = 0;  ///< the reference after the step
 };
+/// Computes the StepMetrics of y(t) (see the struct); the rise time is NaN if 10 % or 90 % is never
+/// crossed. Throws InputError for a zero-height step or fewer than two samples in the window.
 StepMetrics step_metrics(const std::vector<double>& t, const std::vector<double>& y, double t_step,
                          double t_end, double y0, double y_final);
 

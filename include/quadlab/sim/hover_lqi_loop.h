@@ -25,8 +25,11 @@
 
 namespace quadlab::sim {
 
+/// Size of the loop state: the 12 vehicle states x y z vx vy vz φ θ ψ p q r, then 4 integrators ξ.
 constexpr int kLoopStateSize = 16;
+/// The loop state (order above; SI units, angles in rad).
 using LoopState = Eigen::Matrix<double, kLoopStateSize, 1>;
+/// The 4×16 LQI gain: inputs U1..U4 (thrust [N], moments L, M, N [N·m]) by loop state.
 using LoopGain = Eigen::Matrix<double, 4, kLoopStateSize>;
 
 /// Integrator entries of the loop state.
@@ -37,7 +40,7 @@ struct HoverLqiWorkload {
   models::QuadrotorParams params;  ///< issue 8: m 1.03, Ixx = Iyy = 0.01683, Izz 0.02834, Jr 5e-5, Ω 250, g 9.81
   LoopGain K = LoopGain::Zero();   ///< u = ū − K (s − s_ref)
   double dt_s = 1e-3;              ///< RK4 step = control period [s]
-  long steps = 20000;
+  long steps = 20000;              ///< number of steps of run()
 };
 
 /// The augmented hover model of the workload: Ã = [A 0; C 0], B̃ = [B; 0] (16×16, 16×4), where
@@ -63,7 +66,7 @@ class HoverLqiSimulator {
 
   /// True when K's off-block entries are all ≤ 1e-12·max|K| and the block-sparse product is used.
   bool uses_block_gain() const { return block_gain_; }
-  const HoverLqiWorkload& workload() const { return workload_; }
+  const HoverLqiWorkload& workload() const { return workload_; }  ///< the workload it runs
 
  private:
   HoverLqiWorkload workload_;

@@ -11,10 +11,11 @@ namespace quadlab::sim {
 
 /// Position and velocity of a reference at one time.
 struct PositionReference {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    ///< [x, y, z] [m], world frame, z down
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();  ///< its time derivative [m/s]
 };
 
+/// The position trajectories of thesis 001 (section 4) and of the issue-8 benchmark.
 enum class Trajectory {
   kCircle,        ///< eq. 4.1: x = sin(0.1t), y = sin(0.1t + π/2), z = −20t (sic, as printed)
   kHelix,         ///< eq. 4.2: x = sin(0.1t), y = sin(0.1t + π/2), z = −0.3t
@@ -25,12 +26,13 @@ enum class Trajectory {
 /// Parses "circle", "helix", "complex-helix" (also "complex_helix"); InputError otherwise,
 /// listing the names.
 Trajectory parse_trajectory(const std::string& name);
+/// The name parse_trajectory() reads for `t` ("circle", "helix", ...).
 const char* to_string(Trajectory t);
 
 /// Climb rate of the circle's z = −c·t [m/s]. Eq. 4.1 prints c = 20 m/s (a typo for a circle;
 /// the tool keeps the thesis value by default and lets the study override it).
 struct TrajectoryOptions {
-  double circle_climb_rate_m_s = 20.0;
+  double circle_climb_rate_m_s = 20.0;  ///< c in z = −c·t [m/s] (the hover study sets 0.2 by default)
 };
 
 /// Reference of trajectory `traj` at time t [s].

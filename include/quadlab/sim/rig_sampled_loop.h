@@ -26,6 +26,7 @@ namespace quadlab::sim {
 // ---------------------------------------------------------------------------------------------
 // Control laws (firmware units: angle deg, rate deg/s, signals µs)
 
+/// A control law of the rig, called once per control period with the sensor reading.
 class RigLaw {
  public:
   virtual ~RigLaw() = default;
@@ -40,11 +41,12 @@ class RigLaw {
 /// K is 2×2 [µs/deg, µs/(deg/s)], k_r 2 [µs/deg].
 class StateFeedbackLaw final : public RigLaw {
  public:
+  /// Law with gain K, reference gain k_r and base signal `base_us` [µs].
   StateFeedbackLaw(const Eigen::Matrix2d& K, const Eigen::Vector2d& k_r, double base_us);
   void reset() override {}
   Eigen::Vector2d update(double r_deg, const models::RigMeasurement& m, double dt_s) override;
-  const Eigen::Matrix2d& K() const { return K_; }
-  const Eigen::Vector2d& k_r() const { return k_r_; }
+  const Eigen::Matrix2d& K() const { return K_; }      ///< state gain [µs/deg, µs/(deg/s)]
+  const Eigen::Vector2d& k_r() const { return k_r_; }  ///< reference gain [µs/deg]
 
  private:
   Eigen::Matrix2d K_;
@@ -58,6 +60,7 @@ class StateFeedbackLaw final : public RigLaw {
 /// z is frozen while a channel's command is outside the limits.
 class IntegralStateFeedbackLaw final : public RigLaw {
  public:
+  /// Law with gains K, K_i, k_r, base signal `base_us` [µs] and anti-windup `limits_us` (see above).
   IntegralStateFeedbackLaw(const Eigen::Matrix2d& K, const Eigen::Vector2d& K_i,
                            const Eigen::Vector2d& k_r, double base_us,
                            Eigen::Vector2d limits_us = Eigen::Vector2d(0.0, 0.0));
@@ -78,6 +81,7 @@ class IntegralStateFeedbackLaw final : public RigLaw {
 /// base and saturation as the state-space law are used so the laws compare on one rig.)
 class PidLaw final : public RigLaw {
  public:
+  /// PID with gains kp [µs/deg], ki [µs/deg per sample], kd [µs·s/deg] around `base_us` [µs].
   PidLaw(double kp, double ki, double kd, double base_us);
   void reset() override {
     integral_ = 0.0;
@@ -102,7 +106,8 @@ struct RigReference {
   /// One-sample pulse (the script's r_imp2(201) = 25): value `pulse_deg` on the single control
   /// sample k with t_k ≥ pulse_time_s first; NaN: no pulse.
   double pulse_time_s = std::numeric_limits<double>::quiet_NaN();
-  double pulse_deg = 0.0;
+  double pulse_deg = 0.0;  ///< value of the one-sample pulse [deg]
+  /// The reference at time `t_s` [s] (without the pulse, which the loop applies per sample).
   double at(double t_s) const;
 };
 
@@ -116,38 +121,41 @@ RigReference impulse_reference(double amplitude_deg, double time_s);
 
 /// A rectangular external torque pulse (a manual push, thesis Figure 17).
 struct TorquePulse {
-  double start_s = 0.0;
-  double duration_s = 0.0;
-  double torque_N_m = 0.0;
+  double start_s = 0.0;     ///< start time [s]
+  double duration_s = 0.0;  ///< duration [s]
+  double torque_N_m = 0.0;  ///< torque about the rig axis [N·m], positive as φ
 };
 
 // ---------------------------------------------------------------------------------------------
 // The loop
 
+/// Settings of simulate_rig(): sample times, duration, actuator limits and effects, disturbances.
 struct RigLoopOptions {
   double control_period_s = 0.01;  ///< Ts of the law (firmware: 10 ms)
   double plant_step_s = 0.001;     ///< RK4 step; Ts/plant_step_s must be a whole number
-  double duration_s = 2.0;
-  bool saturation = true;
-  double pwm_min_us = 1200.0;
-  double pwm_max_us = 1400.0;
+  double duration_s = 2.0;         ///< simulated time [s]
+  bool saturation = true;          ///< clamp the signals to [pwm_min_us, pwm_max_us]
+  double pwm_min_us = 1200.0;      ///< lowest signal [µs]
+  double pwm_max_us = 1400.0;      ///< highest signal [µs]
   bool pwm_quantization = true;    ///< truncate to whole µs
   bool computation_delay = false;  ///< apply the command one control period late
   double base_signal_us = 1300.0;  ///< signals held before the first command
-  std::vector<TorquePulse> disturbances;
-  double initial_angle_deg = 0.0;
+  std::vector<TorquePulse> disturbances;  ///< external torque pulses
+  double initial_angle_deg = 0.0;  ///< φ at t = 0 [deg], at rest
 };
 
 /// The simulated log, one row per control sample k (t = k·Ts).
 struct RigTrace {
-  Vector t_s;
-  Vector reference_deg;
+  Vector t_s;                 ///< sample times t_k [s]
+  Vector reference_deg;       ///< reference r at t_k [deg]
   Vector angle_deg;           ///< true φ
   Vector rate_deg_s;          ///< true φ̇
   Vector measured_angle_deg;  ///< what the law read (Total_angle[1])
   Vector measured_rate_deg_s; ///< Gyro_angle[1]
-  Vector pwm4_us, pwm2_us;    ///< signals applied to the motors during [t_k, t_k+1)
-  Vector command4_us, command2_us;  ///< law output before saturation/quantization
+  Vector pwm4_us;             ///< signal applied to motor 4 during [t_k, t_k+1) [µs]
+  Vector pwm2_us;             ///< signal applied to motor 2 during [t_k, t_k+1) [µs]
+  Vector command4_us;         ///< law output for motor 4 before saturation/quantization [µs]
+  Vector command2_us;         ///< law output for motor 2 before saturation/quantization [µs]
 };
 
 /// Runs the loop. The plant starts at rest at `initial_angle_deg` with the motors at the base

@@ -3,14 +3,10 @@
 # a bad Doxygen command fails `make test`. About 1 s of CPU (Doxygen over include/ and docs/,
 # HTML only); 14 s of wall time on the loaded shared machine, hence the generous timeout.
 #
-# QUADLAB_DOCS_CHECK_ONLY lists the paths (relative to the source root) whose warnings fail the
-# test; warnings elsewhere are printed but do not fail it. Headers still being documented by
-# other work are left out for now. Once `make docs` is clean, set it to empty so that every
-# header counts:
-#   set(QUADLAB_DOCS_CHECK_ONLY "")
-set(QUADLAB_DOCS_CHECK_ONLY
-    include/quadlab/core include/quadlab/io include/quadlab/lti include/quadlab/report
-    include/quadlab/ident include/quadlab/models docs/namespaces.dox)
+# QUADLAB_DOCS_CHECK_ONLY may list paths (relative to the source root) whose warnings alone fail
+# the test (docs/doxygen_check.sh --only); empty, as now that `make docs` is clean, every header
+# and page counts.
+set(QUADLAB_DOCS_CHECK_ONLY "")
 
 find_program(QUADLAB_DOXYGEN doxygen)
 if(QUADLAB_DOCS_CHECK_ONLY)

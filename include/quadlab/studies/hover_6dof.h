@@ -24,55 +24,57 @@ namespace quadlab::studies {
 
 /// The six controlled channels, in results order.
 enum class Channel { kPhi, kTheta, kPsi, kX, kY, kZ };
+/// Every channel, in results order.
 constexpr std::array<Channel, 6> kAllChannels = {Channel::kPhi, Channel::kTheta, Channel::kPsi,
                                                  Channel::kX,   Channel::kY,     Channel::kZ};
+/// The channel's name as parse_channel() reads it.
 const char* to_string(Channel c);
 /// "phi", "theta", "psi", "x", "y", "z"; InputError otherwise (with a suggestion).
 Channel parse_channel(const std::string& name);
 
 /// Bryson maxima of one loop: augmented states (plant states then integrators) and inputs, SI.
 struct BrysonSpec {
-  Vector max_states;
-  Vector max_inputs;
+  Vector max_states;  ///< largest acceptable excursion of each augmented state (SI)
+  Vector max_inputs;  ///< largest acceptable value of each input (SI)
 };
 
 /// Everything the study file holds, in SI units.
 struct Hover6dofStudy {
   models::QuadrotorParams vehicle;  ///< Table 4.1 with the script's Iyy
-  models::RotorLimits rotor_limits;
-  models::MotorLag motor_lag;
+  models::RotorLimits rotor_limits;  ///< rotor speed limits [rad/s]
+  models::MotorLag motor_lag;        ///< motor lag of the nonlinear simulations
   BrysonSpec attitude;  ///< 11 states vx vy φ θ ψ p q r dφ dθ dψ, 3 inputs L M N
   BrysonSpec altitude;  ///< 3 states z vz dz, 1 input U1
   BrysonSpec xy;        ///< 6 states x y vx vy dx dy, 2 inputs φ θ
-  std::vector<Channel> channels = {kAllChannels.begin(), kAllChannels.end()};
+  std::vector<Channel> channels = {kAllChannels.begin(), kAllChannels.end()};  ///< channels simulated
   double dt_s = 1e-3;  ///< RK4 step and control period of the nonlinear simulations [s]
   // Scenarios.
-  double step_duration_s = 10.0;
-  double ramp_duration_s = 20.0;
+  double step_duration_s = 10.0;  ///< length of the step scenarios [s]
+  double ramp_duration_s = 20.0;  ///< length of the ramp scenarios [s]
   double ramp_lag_time_s = 12.0;  ///< time at which the ramp lag is read (SPEC: φ, θ not constant)
-  double sine_omega_rad_s = 1.0;
+  double sine_omega_rad_s = 1.0;  ///< frequency of the sine scenarios [rad/s]
   double sine_periods = 20.0;      ///< simulated periods; the fit uses the last 5
   double nonlinear_angle_amplitude_rad = 0.1;   ///< step size / ramp slope / sine amplitude
-  double nonlinear_position_amplitude_m = 1.0;
+  double nonlinear_position_amplitude_m = 1.0;  ///< same for the position channels [m]
   // Requirements (Table 3.1).
-  std::array<double, 6> max_overshoot_percent = {5, 5, 5, 5, 5, 5};
-  std::array<double, 6> max_rise_time_s = {2, 2, 4, 2, 2, 4};
+  std::array<double, 6> max_overshoot_percent = {5, 5, 5, 5, 5, 5};  ///< per channel, φ θ ψ x y z [%]
+  std::array<double, 6> max_rise_time_s = {2, 2, 4, 2, 2, 4};        ///< per channel, φ θ ψ x y z [s]
   bool rise_time_0to100 = false;  ///< false: 10–90 % (MATLAB RiseTime); true: 0–100 % (Table 4.2)
   // Cascade and trajectories.
   double cascade_bandwidth_ratio = 5.0;  ///< inner (attitude) / outer (XY) bandwidth
   std::vector<sim::Trajectory> trajectories = {sim::Trajectory::kCircle, sim::Trajectory::kHelix,
-                                               sim::Trajectory::kComplexHelix};
+                                               sim::Trajectory::kComplexHelix};  ///< trajectories flown
   std::array<double, 3> trajectory_duration_s = {120.0, 120.0, 250.0};  ///< circle, helix, complex
-  sim::TrajectoryOptions trajectory_options;
-  bool saturate_rotors = true;
+  sim::TrajectoryOptions trajectory_options;  ///< trajectory parameters (circle climb rate)
+  bool saturate_rotors = true;  ///< trajectories allocate through the rotor limits
   long trace_every = 100;  ///< record every N-th step of the trajectories in the CSV traces
   /// A trajectory counts as followed when its largest tracking error on every axis stays below
   /// this [m] and the state stays finite (`trajectories.max_tracking_error_m`). An infeasible
   /// reference — eq. 4.1's printed 20 m/s climb — is reported as not followed.
   double max_tracking_error_m = 1.0;
   // Validity sweep.
-  std::vector<double> validity_angles_rad;
-  std::vector<double> validity_positions_m;
+  std::vector<double> validity_angles_rad;   ///< attitude step sizes of the validity sweep [rad]
+  std::vector<double> validity_positions_m;  ///< position step sizes of the validity sweep [m]
   /// Bryson maxima of the redesigned altitude loop (`redesign.altitude`, 3 states z vz dz, input
   /// U1): the thesis's loop overshoots 6.78 % against Table 3.1's 5 %. Defaults to `altitude`.
   BrysonSpec altitude_redesign;
@@ -106,9 +108,12 @@ struct LoopDesign {
   std::vector<std::string> warnings;  ///< e.g. the attitude loop's non-stabilizable notice
   lti::StateSpace closed_loop;  ///< inputs: references; outputs: controlled variables
 };
+/// The three loops of the thesis (or of a redesign).
 struct ThesisLoops {
-  LoopDesign attitude, altitude, xy;
-  HoverGains gains() const { return {attitude.K, altitude.K, xy.K}; }
+  LoopDesign attitude;  ///< φ θ ψ loop (11 states, inputs L M N)
+  LoopDesign altitude;  ///< z loop (3 states, input U1)
+  LoopDesign xy;        ///< x y loop (6 states, inputs φ θ references)
+  HoverGains gains() const { return {attitude.K, altitude.K, xy.K}; }  ///< the three gains
 };
 
 /// One LQR-with-integral loop on `plant` (design::lqi with design::bryson(b) weights; sizes of b
@@ -126,24 +131,29 @@ enum class PlantKind { kLinear, kNonlinear };
 
 /// Closed-loop configuration of the simulator (plant, gains, which loops, actuators).
 struct HoverLoopConfig {
-  models::QuadrotorParams params;
-  HoverGains gains;
-  PlantKind plant = PlantKind::kNonlinear;
+  models::QuadrotorParams params;  ///< vehicle
+  HoverGains gains;                ///< gains of the three loops
+  PlantKind plant = PlantKind::kNonlinear;  ///< plant integrated
   bool xy_loop = false;        ///< true: the XY loop feeds φ, θ references (cascade)
   bool saturate = false;       ///< allocate through the mixer with rotor_limits
-  models::RotorLimits rotor_limits;
-  models::MotorLag motor_lag;
-  double dt_s = 1e-3;
+  models::RotorLimits rotor_limits;  ///< used when `saturate`
+  models::MotorLag motor_lag;        ///< motor lag (off by default)
+  double dt_s = 1e-3;                ///< RK4 step and control period [s]
 };
 
 /// References at one time: attitude references are used when the XY loop is off.
 struct HoverReferences {
-  double phi = 0, theta = 0, psi = 0, x = 0, y = 0, z = 0;
+  double phi = 0;    ///< roll reference [rad]
+  double theta = 0;  ///< pitch reference [rad]
+  double psi = 0;    ///< yaw reference [rad]
+  double x = 0;      ///< x reference [m] (world, NED)
+  double y = 0;      ///< y reference [m]
+  double z = 0;      ///< z reference [m] (down)
 };
 
 /// Simulated closed-loop run: samples every `record_every` steps (and t = 0).
 struct HoverRun {
-  Vector t;
+  Vector t;       ///< sample times [s]
   Matrix states;  ///< 12 × N plant states
   bool saturated = false;  ///< a rotor hit a limit at least once
   bool finite = true;      ///< the state stayed finite
@@ -161,13 +171,14 @@ Matrix cascade_closed_loop_matrix(const models::QuadrotorParams& P, const HoverG
 /// so that the x-reference → x bandwidth of the outer loop is the attitude loop's φ bandwidth
 /// divided by `ratio`.
 struct CascadeDesign {
-  Matrix K_xy;
-  double rho = 1.0;
-  double inner_bandwidth_rad_s = 0.0;
-  double outer_bandwidth_rad_s = 0.0;
+  Matrix K_xy;                         ///< redesigned XY gain (2×6)
+  double rho = 1.0;                    ///< factor applied to R_xy
+  double inner_bandwidth_rad_s = 0.0;  ///< attitude loop φ bandwidth [rad/s]
+  double outer_bandwidth_rad_s = 0.0;  ///< achieved XY loop x bandwidth [rad/s]
   ComplexVector poles;  ///< of the full cascade (cascade_closed_loop_matrix)
-  bool stable = false;
+  bool stable = false;                 ///< the full cascade is stable
 };
+/// Computes the CascadeDesign for bandwidth ratio `ratio` from the XY maxima `xy` (see the struct).
 CascadeDesign design_cascade(const models::QuadrotorParams& P, const ThesisLoops& loops,
                              const BrysonSpec& xy, double ratio);
 
@@ -177,31 +188,47 @@ double bandwidth_rad_s(const lti::StateSpace& sys, Eigen::Index input, Eigen::In
 /// The series the report plots, collected while the study runs (all in SI; responses normalized
 /// by the reference amplitude, so 1 = the reference).
 struct HoverReportData {
+  /// One channel's response in one scenario, linear and nonlinear.
   struct Response {
     std::string channel;                ///< "phi", …, "z"
-    std::vector<double> t_s, linear;    ///< linear single loop on its grid
-    std::vector<double> nl_t_s, nonlinear;  ///< nonlinear plant (empty if it diverged)
+    std::vector<double> t_s;            ///< times of the linear response [s]
+    std::vector<double> linear;         ///< linear single loop on its grid
+    std::vector<double> nl_t_s;         ///< times of the nonlinear response [s]
+    std::vector<double> nonlinear;      ///< nonlinear plant (empty if it diverged)
     lti::StepInfo linear_info;          ///< step metrics of the linear response (steps only)
   };
-  std::vector<Response> steps, ramps, sines;
-  double sine_omega_rad_s = 1.0;
-  ComplexVector attitude_poles, altitude_poles, xy_poles;  ///< thesis loops, closed loop
-  ComplexVector cascade_thesis_poles, cascade_designed_poles;
+  std::vector<Response> steps;  ///< step responses
+  std::vector<Response> ramps;  ///< ramp responses
+  std::vector<Response> sines;  ///< sine responses
+  double sine_omega_rad_s = 1.0;  ///< frequency of the sines [rad/s]
+  ComplexVector attitude_poles;  ///< thesis attitude loop, closed loop
+  ComplexVector altitude_poles;  ///< thesis altitude loop, closed loop
+  ComplexVector xy_poles;        ///< thesis XY loop, closed loop
+  ComplexVector cascade_thesis_poles;    ///< the thesis loops in cascade
+  ComplexVector cascade_designed_poles;  ///< the redesigned cascade
+  /// One flown trajectory and its reference.
   struct Path {
-    std::string name;
-    std::vector<double> x, y, z, x_ref, y_ref, z_ref;  ///< NED [m]
+    std::string name;          ///< trajectory name
+    std::vector<double> x;     ///< x [m] (NED)
+    std::vector<double> y;     ///< y [m]
+    std::vector<double> z;     ///< z [m] (down)
+    std::vector<double> x_ref; ///< reference x [m]
+    std::vector<double> y_ref; ///< reference y [m]
+    std::vector<double> z_ref; ///< reference z [m]
   };
-  std::vector<Path> trajectories;
+  std::vector<Path> trajectories;  ///< the trajectories flown
+  /// One point of the validity sweep (nonlinear vs linear, per step size).
   struct ValidityPoint {
-    std::string channel;
+    std::string channel;  ///< channel name
     double amplitude;   ///< [rad] or [m]
     double max_error;   ///< normalized; may be +inf (diverged)
   };
-  std::vector<ValidityPoint> validity;
+  std::vector<ValidityPoint> validity;  ///< the validity sweep
   /// One response of the cascade step comparison (figure cascade_steps).
   struct Comparison {
     std::string label;           ///< legend text (which loops, which plant)
-    std::vector<double> t_s, y;  ///< time [s]; response divided by the step size [-]
+    std::vector<double> t_s;     ///< time [s]
+    std::vector<double> y;       ///< response divided by the step size [-]
   };
   /// x step: the thesis XY loop with ideal attitude, the thesis loops in cascade (diverging; cut
   /// where |x| leaves the plotted range), the redesigned cascade (linear and nonlinear plant).

@@ -22,89 +22,116 @@
 
 namespace quadlab::studies {
 
+/// One motor's thrust-stand data as the study file names it (thesis Figures 12–13).
 struct RigMotorData {
   std::string name;  ///< "motor4" / "motor2"
   std::string file;  ///< resolved path of the data file
   std::string where; ///< "study.yaml:L:C" of the entry, for messages
-  Vector signal_us, thrust;             ///< as read
+  Vector signal_us;                     ///< PWM signals of the points [µs], as read
+  Vector thrust;                        ///< thrust of the points, in `thrust_unit`, as read
   std::optional<Vector> sigma;          ///< per-point σ, same unit as thrust
   std::string thrust_unit = "N";        ///< N, mN, g, gf
 };
 
 /// A law as the firmware runs it: δ = base − K·[angle; rate] + k_r·r (deg, deg/s, µs).
 struct RigFirmwareLaw {
-  std::string name;
-  std::string description;
-  Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d k_r = Eigen::Vector2d::Zero();
-  /// For a printed law: the design it was meant to implement (settling time [s], overshoot [%]).
+  std::string name;         ///< key of the law in the study and results
+  std::string description;  ///< one line for tables and legends
+  Eigen::Matrix2d K = Eigen::Matrix2d::Zero();    ///< state gain [µs/deg, µs/(deg/s)]
+  Eigen::Vector2d k_r = Eigen::Vector2d::Zero();  ///< reference gain [µs/deg]
+  /// For a printed law: the settling time [s] of the design it was meant to implement.
   std::optional<double> intended_settling_time_s;
+  /// For a printed law: the overshoot [%] of the design it was meant to implement.
   std::optional<double> intended_overshoot_percent;
 };
 
+/// A simulated scenario of the study (`simulation.scenarios`).
 struct RigScenario {
-  std::string name;
-  sim::RigReference reference;
+  std::string name;                            ///< scenario name (results key, figure legend)
+  sim::RigReference reference;                 ///< the reference it applies [deg]
   std::string reference_kind;  ///< "step", "impulse", "schedule"
-  double duration_s = 2.0;
-  std::vector<sim::TorquePulse> disturbances;
+  double duration_s = 2.0;                     ///< simulated time [s]
+  std::vector<sim::TorquePulse> disturbances;  ///< external torque pulses
 };
 
+/// Which physical effects the simulated rig includes (`simulation.effects`; all on by default).
 struct RigEffects {
-  bool affine_thrust = true, motor_lag = true, friction = true, pwm_quantization = true,
-       computation_delay = true, saturation = true, imu = true;
+  bool affine_thrust = true;      ///< fitted affine thrust curves (else deviations k·(δ − base) only)
+  bool motor_lag = true;          ///< first-order motor/ESC lag
+  bool friction = true;           ///< viscous friction at the pivot
+  bool pwm_quantization = true;   ///< signals truncated to whole µs
+  bool computation_delay = true;  ///< command applied one control period late
+  bool saturation = true;         ///< signals clamped to the limits
+  bool imu = true;                ///< MPU6050 model (noise, bias, quantization, filter) in the loop
 };
 
+/// The logged experiment the study compares with (`validation.log`).
 struct RigValidationLog {
   std::string file;        ///< resolved path
   std::string where;       ///< study file position of `validation.log`
   bool synthetic = false;  ///< the study file says the log was made by the simulator
   std::string format = "firmware";  ///< "firmware" (tab-separated, no header) or "csv"
-  // columns (name or 1-based number)
-  std::string time_column = "1", reference_column = "2", pwm4_column = "3", pwm2_column = "4",
-              rate_column = "5", angle_column = "6";
+  std::string time_column = "1";       ///< time [s] column (name or 1-based number)
+  std::string reference_column = "2";  ///< reference [deg] column
+  std::string pwm4_column = "3";       ///< motor 4 signal [µs] column
+  std::string pwm2_column = "4";       ///< motor 2 signal [µs] column
+  std::string rate_column = "5";       ///< gyro rate [deg/s] column
+  std::string angle_column = "6";      ///< filtered angle [deg] column
   double max_gap_factor = 3.0;  ///< a time step above factor × median is a gap (InputError)
 };
 
 /// Parameters of the simulator that makes the shipped synthetic log (`quadlab rig-log`).
 struct RigSyntheticLogSpec {
-  unsigned seed = 7;
+  unsigned seed = 7;            ///< sensor-noise seed
   double inertia_scale = 1.1;   ///< the "real" rig differs from the model
-  double friction_N_m_s_per_rad = 0.004;
-  double duration_s = 60.0;
+  double friction_N_m_s_per_rad = 0.004;  ///< pivot friction of the "real" rig [N·m·s/rad]
+  double duration_s = 60.0;     ///< log length [s]
   std::string law = "thesis_design";  ///< which law ran on the "rig"
 };
 
+/// The whole rig-1dof study file, validated, in SI units unless a name says otherwise.
 struct Rig1DofStudy {
   std::string source;  ///< study file
-  std::string title;
+  std::string title;   ///< title of the results and report
   // rig
-  double body_mass_kg = 0, body_radius_m = 0, motor_mass_kg = 0;  // 0 if inertia given
-  bool inertia_given = false;
-  double inertia_kg_m2 = 0;
-  double arm_length_m = 0;
-  RigMotorData motor4, motor2;
+  double body_mass_kg = 0;   ///< central body mass for the inertia estimate, ident/inertia.h [kg] (0 if the inertia is given)
+  double body_radius_m = 0;  ///< its radius, ident/inertia.h [m] (0 if the inertia is given)
+  double motor_mass_kg = 0;  ///< mass of each motor (point masses) [kg] (0 if the inertia is given)
+  bool inertia_given = false;  ///< the file gives the inertia instead of the masses
+  double inertia_kg_m2 = 0;    ///< moment of inertia about the pivot [kg·m²]
+  double arm_length_m = 0;     ///< pivot to motor axis [m]
+  RigMotorData motor4;         ///< motor 4 thrust data
+  RigMotorData motor2;         ///< motor 2 thrust data
   // actuation
-  double base_signal_us = 1300, min_signal_us = 1200, max_signal_us = 1400;
+  double base_signal_us = 1300;  ///< base PWM signal [µs]
+  double min_signal_us = 1200;   ///< lowest PWM signal [µs]
+  double max_signal_us = 1400;   ///< highest PWM signal [µs]
   // design
-  double settling_time_s = 0.3, overshoot_percent = 1.0;
+  double settling_time_s = 0.3;    ///< specified 2 % settling time [s]
+  double overshoot_percent = 1.0;  ///< specified overshoot [%]
   // discretization
-  std::vector<double> sample_times_s;
-  std::vector<lti::Discretization> methods;
-  double discretization_step_deg = 25.0, discretization_horizon_s = 2.0,
-         continuous_grid_s = 0.001;
+  std::vector<double> sample_times_s;        ///< sample times compared [s]
+  std::vector<lti::Discretization> methods;  ///< discretization methods compared
+  double discretization_step_deg = 25.0;     ///< step of the comparison [deg]
+  double discretization_horizon_s = 2.0;     ///< horizon of the comparison [s]
+  double continuous_grid_s = 0.001;          ///< grid of the continuous reference response [s]
   // controller
-  double controller_sample_time_s = 0.01;
-  std::vector<RigFirmwareLaw> printed_laws;
+  double controller_sample_time_s = 0.01;    ///< control period of the firmware [s]
+  std::vector<RigFirmwareLaw> printed_laws;  ///< the laws printed in the thesis
   // simulation
-  double plant_step_s = 0.001;
-  RigEffects effects;
-  models::RigPlantOptions plant;
-  models::Mpu6050Options imu;
-  std::vector<RigScenario> scenarios;
+  double plant_step_s = 0.001;        ///< RK4 step of the simulated rig [s]
+  RigEffects effects;                 ///< effects on in the simulated rig
+  models::RigPlantOptions plant;      ///< plant parameters beyond the identified ones
+  models::Mpu6050Options imu;         ///< sensor model
+  std::vector<RigScenario> scenarios; ///< scenarios simulated
   // comparison
-  Matrix lqr_Q, lqr_R, lqi_Q, lqi_R;
-  double pid_kp = 3.5, pid_ki = 0.001, pid_kd = 2.3;
+  Matrix lqr_Q;  ///< LQR state weight (2×2)
+  Matrix lqr_R;  ///< LQR input weight (2×2)
+  Matrix lqi_Q;  ///< LQI weight on [angle, rate, integral] (3×3)
+  Matrix lqi_R;  ///< LQI input weight (2×2)
+  double pid_kp = 3.5;    ///< PID proportional gain (firmware units)
+  double pid_ki = 0.001;  ///< PID integral gain
+  double pid_kd = 2.3;    ///< PID derivative gain
   /// The LQI weightings tried against the specs on the simulated rig (results "spec_check"):
   /// every combination of these Bryson maxima (Q = diag(1/max²)) with R = lqi_R.
   struct LqiSearch {
@@ -113,13 +140,18 @@ struct Rig1DofStudy {
     std::vector<double> integral_max_deg_s = {0.02, 0.05, 0.1, 0.2, 0.5, 1, 2};  ///< ∫(r − φ) [deg·s]
   };
   LqiSearch lqi_search;  ///< comparison.lqi_search in the study file
-  double comparison_step_deg = 25.0, comparison_duration_s = 5.0, comparison_step_time_s = 3.0;
+  double comparison_step_deg = 25.0;     ///< step of the controller comparison [deg]
+  double comparison_duration_s = 5.0;    ///< length of the comparison runs [s]
+  double comparison_step_time_s = 3.0;   ///< time of the step in those runs [s]
   // experiment (Quadro 7, practice)
-  double measured_settling_s = 1.36, measured_peak_time_s = 0.61, measured_overshoot_percent = 50.0456,
-         measured_offset_deg = 5.0, measured_fit_percent = 61.75;
+  double measured_settling_s = 1.36;     ///< settling time measured on the rig [s] (Quadro 7)
+  double measured_peak_time_s = 0.61;    ///< peak time measured on the rig [s]
+  double measured_overshoot_percent = 50.0456;  ///< overshoot measured on the rig [%]
+  double measured_offset_deg = 5.0;      ///< steady-state offset measured on the rig [deg]
+  double measured_fit_percent = 61.75;   ///< the thesis's fit between model and experiment [%]
   // validation
-  std::optional<RigValidationLog> log;
-  RigSyntheticLogSpec synthetic;
+  std::optional<RigValidationLog> log;   ///< the logged experiment, if any
+  RigSyntheticLogSpec synthetic;         ///< how `quadlab rig-log` makes the synthetic log
 };
 
 /// The series the study's figures plot, gathered while the study runs (angles [deg], rates
@@ -139,12 +171,18 @@ struct RigReportData {
   std::vector<Motor> motors;  ///< motor4, motor2
   /// Open-loop (as published) responses to each input (Figure 14): time, impulse and step
   /// responses of the angle [deg] to δ4 and δ2 (unit pulse / 1 µs step).
-  std::vector<double> open_t_s, open_impulse4, open_impulse2, open_step4, open_step2;
+  std::vector<double> open_t_s;       ///< times [s]
+  std::vector<double> open_impulse4;  ///< impulse response to δ4 [deg]
+  std::vector<double> open_impulse2;  ///< impulse response to δ2 [deg]
+  std::vector<double> open_step4;     ///< step response to δ4 [deg]
+  std::vector<double> open_step2;     ///< step response to δ2 [deg]
   ComplexVector open_loop_poles;          ///< as-published plant (double integrator)
   ComplexVector closed_loop_poles;        ///< A − BK of the design, as published
   ComplexVector physical_closed_loop_poles;  ///< the thesis K on the physical plant [deg]
   /// Continuous closed-loop responses of the design (Figure 15): time, unit step, impulse.
-  std::vector<double> closed_t_s, closed_step, closed_impulse;
+  std::vector<double> closed_t_s;      ///< times [s]
+  std::vector<double> closed_step;     ///< unit step response
+  std::vector<double> closed_impulse;  ///< impulse response
   lti::StepInfo closed_step_info;  ///< metrics of closed_step (markers)
   /// The thesis K as published against the same K on the physical plant (linear, unit step).
   std::vector<double> physical_step;
@@ -152,7 +190,8 @@ struct RigReportData {
   struct Discrete {
     std::string method;                 ///< "tustin", "zoh"
     double Ts = 0.0;                    ///< sample time [s]
-    std::vector<double> t_s, y_deg;     ///< discrete response at the samples
+    std::vector<double> t_s;            ///< sample times [s]
+    std::vector<double> y_deg;          ///< discrete response at the samples [deg]
     std::vector<double> continuous_deg; ///< continuous response interpolated at the samples
     double mae = 0.0;                   ///< the thesis's error metric [deg]
     std::optional<double> percent_error;  ///< MAE / mean |y| [%]
@@ -160,7 +199,8 @@ struct RigReportData {
   };
   std::vector<Discrete> discrete;  ///< in study order (method, then sample time)
   /// The continuous 25° step on the fine grid (Figure 16's reference curve).
-  std::vector<double> continuous_t_s, continuous_deg;
+  std::vector<double> continuous_t_s;  ///< times [s]
+  std::vector<double> continuous_deg;  ///< response [deg]
   /// A simulated run of the rig with the name of the scenario or law that produced it.
   struct Run {
     std::string name;         ///< scenario or law name
@@ -173,8 +213,11 @@ struct RigReportData {
   sim::RigTrace thesis_gain_step;      ///< the thesis law on the rig, step (explaining)
   sim::RigTrace thesis_gain_zero;      ///< the thesis law on the rig at zero reference
   /// Validation against the log (Figure 19); empty when the study has no log.
-  std::vector<double> log_t_s, log_reference_deg, log_angle_deg, log_model_thesis_deg,
-      log_model_rig_deg;
+  std::vector<double> log_t_s;               ///< log times [s]
+  std::vector<double> log_reference_deg;     ///< logged reference [deg]
+  std::vector<double> log_angle_deg;         ///< logged angle [deg]
+  std::vector<double> log_model_thesis_deg;  ///< the thesis model (Tustin closed loop) driven by the logged r [deg]
+  std::vector<double> log_model_rig_deg;     ///< the simulated rig (all effects) driven by the logged r [deg]
 };
 
 /// What run_rig_1dof_study produces besides results.json and the CSV series.

@@ -120,8 +120,14 @@ Json run_regulator(bool discrete) {
   const Matrix Q = weight(obj, a.in, a.q, "Q", true);
   const Matrix R = weight(obj, a.in, a.r, "R", true);
   const Matrix N = weight(obj, a.in, a.n, "N", false);
-  const auto r = discrete ? design::dlqr(sys.A(), sys.B(), Q, R, N)
-                          : design::lqr(sys.A(), sys.B(), Q, R, N);
+  // The weights' symmetry and definiteness are checked inside lqr/dlqr: name the file there too.
+  const auto r = [&] {
+    try {
+      return discrete ? design::dlqr(sys.A(), sys.B(), Q, R, N) : design::lqr(sys.A(), sys.B(), Q, R, N);
+    } catch (const InputError& e) {
+      throw with_context(e, display(a.in));
+    }
+  }();
   return lqr_json(r, state_names(obj));
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "report_support.h"
 #include "quadlab/core/error.h"
 #include "quadlab/report/figure.h"
 #include "quadlab/report/html_report.h"
@@ -25,28 +26,8 @@ using report::Series;
 using report::SeriesStyle;
 using report::Subplot;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A private temporary directory removed on scope exit.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "quadlab-hover-report-XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) throw NumericalError("cannot create a temporary directory for the report");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
+using detail::slurp;
+using detail::TempDir;
 
 std::string symbol(const std::string& channel) {
   if (channel == "phi") return "φ";
@@ -113,7 +94,7 @@ Figure response_figure(const std::string& title, const std::vector<HoverReportDa
 
 void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d, StudyOutput& out) {
   const Json& R = out.results;
-  TempDir tmp;
+  TempDir tmp("quadlab-hover-report");
   const fs::path fig_dir = tmp.path / "figures";
   std::vector<std::pair<RenderedFigure, std::string>> figs;
   std::vector<std::string> stems;

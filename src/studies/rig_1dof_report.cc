@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "report_support.h"
 #include "quadlab/core/error.h"
 #include "quadlab/report/figure.h"
 #include "quadlab/report/html_report.h"
@@ -29,28 +30,8 @@ using report::Series;
 using report::SeriesStyle;
 using report::Subplot;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A private temporary directory removed on scope exit.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "quadlab-rig-report-XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) throw NumericalError("cannot create a temporary directory for the report");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
+using detail::slurp;
+using detail::TempDir;
 
 std::string num(const Json& j, int decimals = 4) {
   if (j.is_number()) return fmt::format("{:.{}f}", j.get<double>(), decimals);
@@ -137,7 +118,7 @@ Figure rig_run_figure(const std::string& title, const sim::RigTrace& tr, double 
 
 void add_rig_1dof_report(const Rig1DofStudy& s, const RigReportData& d, StudyOutput& out) {
   const Json& R = out.results;
-  TempDir tmp;
+  TempDir tmp("quadlab-rig-report");
   const fs::path fig_dir = tmp.path / "figures";
   std::vector<std::string> stems;
   std::map<std::string, std::pair<RenderedFigure, std::string>> figs;

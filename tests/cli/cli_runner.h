@@ -20,6 +20,12 @@ CliResult run_cli(const std::string& args, const std::string& stdin_text = "");
 /// Absolute path of a file in the source tree.
 std::string source_path(const std::string& relative);
 
+/// The bytes of file `path` (empty if it cannot be read).
+std::string read_file(const std::string& path);
+
+/// Writes `text` to `path`, creating its parent directories.
+void write_file(const std::string& path, const std::string& text);
+
 /// A fresh temporary directory for the current test.
 std::string temp_dir();
 

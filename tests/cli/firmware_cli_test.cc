@@ -19,30 +19,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
 // A copy of a source file with text replacements (each must occur).
 std::string edited_copy(const std::string& relative,
                         const std::vector<std::pair<std::string, std::string>>& edits,
                         const std::string& dir) {
-  std::string y = slurp(source_path(relative));
+  std::string y = read_file(source_path(relative));
   for (const auto& [a, b] : edits) {
     const auto p = y.find(a);
     if (p == std::string::npos) throw std::runtime_error("test setup: '" + a + "' not found");
     y.replace(p, a.size(), b);
   }
   const std::string path = dir + "/" + fs::path(relative).filename().string();
-  spit(path, y);
+  write_file(path, y);
   return path;
 }
 
@@ -78,7 +66,7 @@ TEST(CliFirmware, DesignFileGivesACompleteSketch) {
                         "src/quadlab_embedded/control_law.h", "src/quadlab_embedded/fast_math.h"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }
-  const std::string h = slurp(dir + "/quadlab_gains.h");
+  const std::string h = read_file(dir + "/quadlab_gains.h");
   EXPECT_NE(h.find("{1.79647303f, -2.08494306f},  // k_angle_us_per_deg"), std::string::npos) << h;
   EXPECT_NE(h.find("{3, {{0.5f, 0.0f}, {3.0f, 25.0f}, {5.0f, 0.0f}}}"), std::string::npos) << h;
 }
@@ -98,7 +86,7 @@ TEST(CliFirmware, RigStudyLawsAreSelectable) {
   // −K_i·z with z = ∫(r − θ): below the reference motor 4 (raises θ) must go up, motor 2 down.
   EXPECT_LT(j["gains"]["k_int_us_per_deg_s"][0].get<double>(), 0.0);
   EXPECT_GT(j["gains"]["k_int_us_per_deg_s"][1].get<double>(), 0.0);
-  const std::string h = slurp(tmp + "/lqi/quadlab_gains.h");
+  const std::string h = read_file(tmp + "/lqi/quadlab_gains.h");
   EXPECT_NE(h.find("law lqi"), std::string::npos);
   EXPECT_NE(h.find("// k_int_us_per_deg_s"), std::string::npos);
 }
@@ -134,7 +122,7 @@ TEST(CliFirmware, BadInputsAreExitTwoWithAMessage) {
                                       tmp + "/k");
   expect_input_error(run_cli("firmware " + key + " --out " + out), {"short_design.yaml:", "gain"});
   // a study that is not the rig's, and --law on a plain design file
-  spit(tmp + "/hover.yaml", "study: hover-6dof\n");
+  write_file(tmp + "/hover.yaml", "study: hover-6dof\n");
   expect_input_error(run_cli("firmware " + tmp + "/hover.yaml --out " + out), {"hover.yaml", "rig-1dof"});
   expect_input_error(
       run_cli("firmware " + source_path("firmware/test/short_design.yaml") + " --law lqi --out " + out),
@@ -183,7 +171,7 @@ TEST(CliPil, ShortRunPrintsTheFiguresAndWritesTheLog) {
   ASSERT_FALSE(j["stepinfo"].is_null());  // the 25° step at 0.5 s is inside the run
   EXPECT_LT(j["stepinfo"]["overshoot_percent"].get<double>(), 3.0);
   EXPECT_EQ(j["plant"].get<std::string>().rfind("linear", 0), 0u);
-  const std::string log = slurp(out + "/pil_serial.log");
+  const std::string log = read_file(out + "/pil_serial.log");
   EXPECT_EQ(log.rfind("0.000\t0.00\t1300.00\t1300.00\t0.00\t0.00\r\n", 0), 0u) << log.substr(0, 80);
   EXPECT_TRUE(fs::exists(out + "/pil_response.tsv"));
   EXPECT_TRUE(fs::exists(out + "/pil.json"));

@@ -12,16 +12,9 @@
 namespace quadlab::testing {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 // The example campaign with short scenarios (a few seconds of simulation per run).
 std::string short_campaign(const std::string& extra_edit_from = "", const std::string& extra_edit_to = "") {
-  std::string y = slurp(source_path("examples/montecarlo/hover-6dof-campaign.yaml"));
+  std::string y = read_file(source_path("examples/montecarlo/hover-6dof-campaign.yaml"));
   const std::vector<std::pair<std::string, std::string>> edits = {
       {"steps: [phi, psi, x, z]", "steps: [phi, z]"},
       {"step_duration_s: 6", "step_duration_s: 1.5"},
@@ -50,10 +43,10 @@ TEST(CliMontecarlo, ThreadCountDoesNotChangeTheResults) {
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(r1.json()["runs_simulated"], 6);
   EXPECT_GT(r1.json()["runs_per_second"].get<double>(), 0.0);
-  const std::string res = slurp(a + "/results.json");
+  const std::string res = read_file(a + "/results.json");
   ASSERT_FALSE(res.empty());
-  EXPECT_EQ(res, slurp(b + "/results.json"));
-  EXPECT_EQ(slurp(a + "/runs.json"), slurp(b + "/runs.json"));
+  EXPECT_EQ(res, read_file(b + "/results.json"));
+  EXPECT_EQ(read_file(a + "/runs.json"), read_file(b + "/runs.json"));
   const auto j = nlohmann::json::parse(res);
   EXPECT_EQ(j["study"], "hover-6dof");
   EXPECT_EQ(j["campaign"]["runs"], 6);
@@ -67,7 +60,7 @@ TEST(CliMontecarlo, ThreadCountDoesNotChangeTheResults) {
   // A different seed gives different results.
   const std::string c = temp_dir();
   ASSERT_EQ(run_cli("montecarlo " + study + " --runs 6 --seed 6 --no-figures --out " + c).exit_code, 0);
-  EXPECT_NE(slurp(c + "/results.json"), res);
+  EXPECT_NE(read_file(c + "/results.json"), res);
 }
 
 TEST(CliMontecarlo, ShardsMergeToExactlyTheSingleRun) {
@@ -84,13 +77,13 @@ TEST(CliMontecarlo, ShardsMergeToExactlyTheSingleRun) {
   const auto m = run_cli("montecarlo merge " + shards + " --no-figures --out " + merged);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(m.json()["shards"], 3);
-  EXPECT_EQ(slurp(merged + "/results.json"), slurp(single + "/results.json"));
-  EXPECT_EQ(slurp(merged + "/runs.json"), slurp(single + "/runs.json"));
+  EXPECT_EQ(read_file(merged + "/results.json"), read_file(single + "/results.json"));
+  EXPECT_EQ(read_file(merged + "/runs.json"), read_file(single + "/runs.json"));
   // Files given one by one, in another order: the same.
   const std::string merged2 = temp_dir();
   ASSERT_EQ(run_cli("montecarlo merge " + shards + "/shard-2-of-3.json " + shards + "/shard-0-of-3.json " + shards +
                     "/shard-1-of-3.json --no-figures --out " + merged2).exit_code, 0);
-  EXPECT_EQ(slurp(merged2 + "/results.json"), slurp(single + "/results.json"));
+  EXPECT_EQ(read_file(merged2 + "/results.json"), read_file(single + "/results.json"));
 
   // Missing and duplicate shards → exit 2.
   auto r = run_cli("montecarlo merge " + shards + "/shard-0-of-3.json " + shards + "/shard-2-of-3.json --out " + temp_dir());
@@ -138,7 +131,7 @@ TEST(CliMontecarlo, WritesFigures) {
       EXPECT_GT(std::filesystem::file_size(out + "/figures/" + stem + ext), 100u) << stem << ext;
     }
   }
-  EXPECT_NE(slurp(out + "/figures/overshoot_histograms.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(read_file(out + "/figures/overshoot_histograms.svg").find("<svg"), std::string::npos);
 }
 
 TEST(CliMontecarlo, BadInputsExitWith2AndSayWhy) {

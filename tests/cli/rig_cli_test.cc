@@ -16,18 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
 void replace_once(std::string& s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
   ASSERT_NE(p, std::string::npos) << "test setup: '" << from << "' not found";
@@ -46,13 +34,13 @@ struct StudyCopy {
     for (const char* f : {"thrust_motor4.csv", "thrust_motor2.csv", "synthetic_log.tsv"}) {
       fs::copy_file(source_path(std::string("examples/rig-1dof/") + f), dir + "/" + f);
     }
-    std::string y = slurp(source_path("examples/rig-1dof/study.yaml"));
+    std::string y = read_file(source_path("examples/rig-1dof/study.yaml"));
     replace_once(y, "      duration_s: 60", "      duration_s: 3");
     replace_once(y, "  duration_s: 5             # simulated after the step",
                  "  duration_s: 2");
     for (const auto& [a, b] : edits) replace_once(y, a, b);
     study = dir + "/study.yaml";
-    spit(study, y);
+    write_file(study, y);
     out = dir + "/out";
   }
   CliResult run() const { return run_cli("run " + study + " --out " + out); }
@@ -65,7 +53,7 @@ TEST(CliRig, StudyRunsAndWritesResultsAndSeries) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["study"], "rig-1dof");
-  const auto res = nlohmann::json::parse(slurp(s.out + "/results.json"));
+  const auto res = nlohmann::json::parse(read_file(s.out + "/results.json"));
   for (const char* k : {"identification", "inertia", "model", "design", "discretization",
                         "simulations", "comparison", "validation", "embedded_laws",
                         "explaining_experiment"}) {
@@ -79,7 +67,7 @@ TEST(CliRig, StudyRunsAndWritesResultsAndSeries) {
   EXPECT_TRUE(fs::exists(s.out + "/discretization/tustin_0.01.csv"));
   EXPECT_TRUE(fs::exists(s.out + "/validation.csv"));
   // the series CSV has a header and one row per control sample (3 s at 10 ms → 301)
-  const std::string csv = slurp(s.out + "/simulations/firmware_schedule.csv");
+  const std::string csv = read_file(s.out + "/simulations/firmware_schedule.csv");
   EXPECT_EQ(csv.rfind("t_s,reference_deg,angle_deg", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 302);
   // Figures (SVG + PNG + CSV, issue 6) and the self-contained report.
@@ -89,7 +77,7 @@ TEST(CliRig, StudyRunsAndWritesResultsAndSeries) {
                            "fig19_log_vs_model", "controllers_compared"}) {
     EXPECT_EQ(figure_files_problem(fs::path(s.out) / "figures" / stem), "") << stem;
   }
-  const std::string html = slurp(s.out + "/report.html");
+  const std::string html = read_file(s.out + "/report.html");
   EXPECT_NE(html.find("Can the specs be met on the rig?"), std::string::npos);
   EXPECT_NE(html.find("figures/fig16_discrete.png"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -104,10 +92,10 @@ TEST(CliRig, RigLogIsByteReproducible) {
     const auto r = run_cli("rig-log " + study + " --out " + dir + "/" + f);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  const std::string a = slurp(dir + "/a.tsv");
+  const std::string a = read_file(dir + "/a.tsv");
   EXPECT_GT(a.size(), 100000u);
-  EXPECT_TRUE(a == slurp(dir + "/b.tsv"));
-  EXPECT_TRUE(a == slurp(source_path("examples/rig-1dof/synthetic_log.tsv")))
+  EXPECT_TRUE(a == read_file(dir + "/b.tsv"));
+  EXPECT_TRUE(a == read_file(source_path("examples/rig-1dof/synthetic_log.tsv")))
       << "the shipped synthetic log differs from a regeneration";
 }
 
@@ -121,23 +109,23 @@ void expect_input_error(const StudyCopy& s, const std::vector<std::string>& part
 
 TEST(CliRig, NonNumericCellNamesDataFileLineAndStudyField) {
   StudyCopy s;
-  std::string d = slurp(s.dir + "/thrust_motor4.csv");
+  std::string d = read_file(s.dir + "/thrust_motor4.csv");
   replace_once(d, "1330,559.170", "1330,559,17O");
   replace_once(d, "1330,559,17O", "1330,55x.170");
-  spit(s.dir + "/thrust_motor4.csv", d);
+  write_file(s.dir + "/thrust_motor4.csv", d);
   expect_input_error(s, {"study.yaml:14:11: motors.motor4.data", "thrust_motor4.csv:7",
                          "'55x.170' is not a number"});
 }
 
 TEST(CliRig, FewerThanTwoPoints) {
   StudyCopy s;
-  spit(s.dir + "/thrust_motor2.csv", "signal_us,thrust_mN\n1300,568.980\n");
+  write_file(s.dir + "/thrust_motor2.csv", "signal_us,thrust_mN\n1300,568.980\n");
   expect_input_error(s, {"motors.motor2.data", "thrust_motor2.csv", "at least 2 points, got 1"});
 }
 
 TEST(CliRig, AllEqualSignals) {
   StudyCopy s;
-  spit(s.dir + "/thrust_motor2.csv", "signal_us,thrust_mN\n1300,568.98\n1300,519.93\n1300,470.88\n");
+  write_file(s.dir + "/thrust_motor2.csv", "signal_us,thrust_mN\n1300,568.98\n1300,519.93\n1300,470.88\n");
   expect_input_error(s, {"motors.motor2.data", "thrust_motor2.csv", "all 3 signals are equal"});
 }
 
@@ -170,22 +158,22 @@ TEST(CliRig, UnknownKeySuggestsAndUnknownStudy) {
 
 TEST(CliRig, LogWithTimeGoingBackwards) {
   StudyCopy s;
-  std::string log = slurp(s.dir + "/synthetic_log.tsv");
+  std::string log = read_file(s.dir + "/synthetic_log.tsv");
   const auto p = log.find("\n1.00\t");
   ASSERT_NE(p, std::string::npos);
   log.replace(p + 1, 4, "0.50");
-  spit(s.dir + "/synthetic_log.tsv", log);
+  write_file(s.dir + "/synthetic_log.tsv", log);
   // header comment lines 1-4, t = 0.00 on line 5: t = 1.00 is line 105
   expect_input_error(s, {"validation.log", "synthetic_log.tsv:105"});
 }
 
 TEST(CliRig, LogWithGap) {
   StudyCopy s;
-  std::string log = slurp(s.dir + "/synthetic_log.tsv");
+  std::string log = read_file(s.dir + "/synthetic_log.tsv");
   const auto a = log.find("\n2.00\t"), b = log.find("\n3.00\t");
   ASSERT_NE(a, std::string::npos);
   log.erase(a, b - a);
-  spit(s.dir + "/synthetic_log.tsv", log);
+  write_file(s.dir + "/synthetic_log.tsv", log);
   expect_input_error(s, {"validation.log", "synthetic_log.tsv:", "gap of 1.01 s after t = 1.99 s"});
 }
 
@@ -210,11 +198,11 @@ TEST(CliRig, IdentifyThrustThesisTable) {
 
 TEST(CliRig, IdentifyThrustWeightedAndGrouped) {
   const std::string dir = temp_dir();
-  spit(dir + "/s.csv", "signal,thrust,sigma\n1300,1.0,0.1\n1310,1.2,0.1\n1320,1.39,0.2\n");
+  write_file(dir + "/s.csv", "signal,thrust,sigma\n1300,1.0,0.1\n1310,1.2,0.1\n1320,1.39,0.2\n");
   const auto w = run_cli("identify thrust --data " + dir + "/s.csv --signal signal --thrust thrust --sigma sigma");
   ASSERT_EQ(w.exit_code, 0) << w.err;
   EXPECT_EQ(w.json()["method"], "wls");
-  spit(dir + "/g.csv", "signal,thrust\n1300,1.0\n1300,1.1\n1310,1.2\n1310,1.3\n1320,1.4\n1320,1.6\n");
+  write_file(dir + "/g.csv", "signal,thrust\n1300,1.0\n1300,1.1\n1310,1.2\n1310,1.3\n1320,1.4\n1320,1.6\n");
   const auto g = run_cli("identify thrust --data " + dir + "/g.csv --signal signal --thrust thrust");
   ASSERT_EQ(g.exit_code, 0) << g.err;
   const auto j = g.json();
@@ -225,11 +213,11 @@ TEST(CliRig, IdentifyThrustWeightedAndGrouped) {
 
 TEST(CliRig, IdentifyThrustBadData) {
   const std::string dir = temp_dir();
-  spit(dir + "/bad.csv", "signal,thrust\n1300,1\n1310,abc\n");
+  write_file(dir + "/bad.csv", "signal,thrust\n1300,1\n1310,abc\n");
   auto r = run_cli("identify thrust --data " + dir + "/bad.csv --signal signal --thrust thrust");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.csv:3"), std::string::npos) << r.err;
-  spit(dir + "/one.csv", "signal,thrust\n1300,1\n");
+  write_file(dir + "/one.csv", "signal,thrust\n1300,1\n");
   r = run_cli("identify thrust --data " + dir + "/one.csv --signal signal --thrust thrust");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("one.csv: a thrust curve needs at least 2 points, got 1"), std::string::npos) << r.err;

@@ -22,19 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
 void replace_once(std::string& s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
   ASSERT_NE(p, std::string::npos) << "test setup: '" << from << "' not found";
@@ -45,7 +32,7 @@ void replace_once(std::string& s, const std::string& from, const std::string& to
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_file(e.path());
   }
   return files;
 }
@@ -73,14 +60,14 @@ struct RigStudy {
     for (const char* f : {"thrust_motor4.csv", "thrust_motor2.csv"}) {
       fs::copy_file(source_path(std::string("examples/rig-1dof/") + f), dir / f);
     }
-    std::string y = slurp(source_path("examples/rig-1dof/study.yaml"));
+    std::string y = read_file(source_path("examples/rig-1dof/study.yaml"));
     replace_once(y, "      duration_s: 60", "      duration_s: 3");
     replace_once(y, "      duration_s: 12", "      duration_s: 3");
     replace_once(y, "  duration_s: 5             # simulated after the step", "  duration_s: 1");
     y = y.substr(0, y.find("validation:"));
     for (const auto& [a, b] : edits) replace_once(y, a, b);
     study = dir / study_name;
-    spit(study, y);
+    write_file(study, y);
   }
   CliResult run(const fs::path& out) const {
     return run_cli("run '" + study.string() + "' --out '" + out.string() + "'");
@@ -95,7 +82,7 @@ TEST(CliRobust, ResultsRecordProvenanceAndTwoRunsAreByteIdentical) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a clock would now differ
   const auto r2 = s.run(out2);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  const std::string a = slurp(out1 / "results.json"), b = slurp(out2 / "results.json");
+  const std::string a = read_file(out1 / "results.json"), b = read_file(out2 / "results.json");
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "results.json differs between two runs of the same study";
 
@@ -122,7 +109,7 @@ TEST(CliRobust, ResultsRecordProvenanceAndTwoRunsAreByteIdentical) {
   const fs::path out3 = fs::path(temp_dir()) / "c";
   const auto r3 = s2.run(out3);
   ASSERT_EQ(r3.exit_code, 0) << r3.err;
-  const auto p3 = nlohmann::json::parse(slurp(out3 / "results.json")).at("provenance");
+  const auto p3 = nlohmann::json::parse(read_file(out3 / "results.json")).at("provenance");
   EXPECT_EQ(p3.at("seeds").at("simulation.imu.seed"), 42);
   EXPECT_NE(p3.at("study").at("sha256"), p.at("study").at("sha256"));
 }
@@ -161,11 +148,11 @@ TEST(CliRobust, OutputThatWouldOverwriteAnInputIsRefused) {
   // The study file itself is DIR/results.json and --out is DIR: refused before running.
   {
     const RigStudy s(Edits{}, "results.json");
-    const std::string text = slurp(s.study);
+    const std::string text = read_file(s.study);
     const auto r = s.run(s.dir);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("refusing to write this output: it is the input file"), std::string::npos) << r.err;
-    EXPECT_EQ(slurp(s.study), text);
+    EXPECT_EQ(read_file(s.study), text);
     EXPECT_FALSE(fs::exists(s.dir / "simulations"));
   }
   // A data file has the name of one of the study's outputs under --out (the study's own
@@ -174,12 +161,12 @@ TEST(CliRobust, OutputThatWouldOverwriteAnInputIsRefused) {
     RigStudy s(Edits{{"data: thrust_motor4.csv", "data: simulations/step_25deg.csv"}});
     fs::create_directories(s.dir / "simulations");
     fs::rename(s.dir / "thrust_motor4.csv", s.dir / "simulations/step_25deg.csv");
-    const std::string data = slurp(s.dir / "simulations/step_25deg.csv");
+    const std::string data = read_file(s.dir / "simulations/step_25deg.csv");
     const auto r = s.run(s.dir);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("simulations/step_25deg.csv: refusing to write this output"), std::string::npos)
         << r.err;
-    EXPECT_EQ(slurp(s.dir / "simulations/step_25deg.csv"), data);
+    EXPECT_EQ(read_file(s.dir / "simulations/step_25deg.csv"), data);
     EXPECT_FALSE(fs::exists(s.dir / "results.json"));
   }
   // The same through a different spelling of the directory ("sub/.."): still the same file.
@@ -193,11 +180,11 @@ TEST(CliRobust, OutputThatWouldOverwriteAnInputIsRefused) {
   // `quadlab rig-log --out` naming the study file or a thrust data file.
   {
     const RigStudy s;
-    const std::string text = slurp(s.study);
+    const std::string text = read_file(s.study);
     const auto r = run_cli("rig-log '" + s.study.string() + "' --out '" + s.study.string() + "'");
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("refusing to write"), std::string::npos) << r.err;
-    EXPECT_EQ(slurp(s.study), text);
+    EXPECT_EQ(read_file(s.study), text);
     const auto r2 = run_cli("rig-log '" + s.study.string() + "' --out '" + (s.dir / "thrust_motor2.csv").string() + "'");
     EXPECT_EQ(r2.exit_code, 2) << r2.err;
   }

@@ -193,8 +193,13 @@ class RigController {
   // ⌊v⌋ for a float v in [1, 65536) with bit pattern `bits`. For 2048 ≤ v < 4096 (pulses of
   // 1024…2048 µs at 2 ticks/µs, the usual ESC range) the exponent is 11 and the integer part is
   // the top 12 bits of the 24-bit significand: a constant shift instead of a float conversion.
+  // The shifts are written as whole-byte moves plus a 4-bit shift: avr-gcc -Os compiles a 32-bit
+  // shift by 12 or 23 into a loop of 12 or 23 single-bit shifts (≈ 250 cycles for both outputs).
   static uint16_t floor_ticks(uint32_t bits, float v) {
-    if ((bits >> 23) == 127u + 11u) return static_cast<uint16_t>(((bits & 0x7FFFFFu) | 0x800000u) >> 12);
+    if ((bits & 0x7F800000u) == (static_cast<uint32_t>(127u + 11u) << 23)) {  // exponent 11
+      const uint16_t mid = static_cast<uint16_t>(bits >> 8);  // significand bits 8…23
+      return static_cast<uint16_t>(((mid >> 4) & 0x7FFu) | 0x800u);
+    }
     return static_cast<uint16_t>(v);
   }
 

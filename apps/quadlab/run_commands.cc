@@ -58,14 +58,18 @@ void register_run(CLI::App& app, GlobalOptions&) {
   });
 
   auto* check = app.add_subcommand(
-      "check", "Validate a study file without running it (every field, unit and data file): "
-               "exit 0 and the study name, data files and seeds, or exit 2 with file:line:column");
+      "check", "Validate everything a run would read without running its simulations: every "
+               "field, unit and weight, every data file through the run's readers, and the "
+               "designs with their design-time guard rails. Exit 0 with the study name, data "
+               "files, seeds and warnings; exit 2 with file:line:column (1 if a design fails)");
   check->add_option("study", study, "Study file (YAML)")->required();
   set_action(check, [] {
     const studies::StudyCheck c = studies::check_study_file(study);
     Json data = Json::array();
     for (const auto& [field, file] : c.data_files) data.push_back({{"field", field}, {"file", file}});
-    return Json{{"study", c.study}, {"valid", true}, {"data_files", data}, {"seeds", c.seeds}};
+    return Json{{"study", c.study},          {"valid", true},
+                {"data_files", data},        {"seeds", c.seeds},
+                {"warnings", c.warnings},    {"guard_rails_checked", c.guard_rails_checked}};
   });
 
   auto* rig_log = app.add_subcommand(

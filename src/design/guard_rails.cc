@@ -118,6 +118,7 @@ std::string to_string(GuardRailCode code) {
     case GuardRailCode::kRiccatiIllConditioned: return "riccati_ill_conditioned";
     case GuardRailCode::kTustinNearNyquist: return "tustin_near_nyquist";
     case GuardRailCode::kSampleTimeTooSlow: return "sample_time_too_slow";
+    case GuardRailCode::kSaturationInLinearSpec: return "saturation_in_linear_spec";
   }
   return "unknown";
 }
@@ -234,6 +235,38 @@ std::vector<GuardRailWarning> check_controller_sample_time(const ComplexVector& 
                              "pole's {:.4g} rad/s (at least {:.3g} expected)",
                              Ts_s, 2.0 * std::numbers::pi / Ts_s, ratio, wmax, o.min_sampling_ratio),
                  ratio, o.min_sampling_ratio});
+  }
+  return w;
+}
+
+std::vector<GuardRailWarning> check_riccati_residual(double res, const GuardRailOptions& o) {
+  std::vector<GuardRailWarning> w;
+  if (!(res <= o.max_riccati_residual)) {
+    w.push_back({GuardRailCode::kRiccatiIllConditioned,
+                 fmt::format("the Riccati solution is inaccurate: relative residual {:.3g} exceeds "
+                             "{:.3g}",
+                             res, o.max_riccati_residual),
+                 res, o.max_riccati_residual});
+  }
+  return w;
+}
+
+std::vector<GuardRailWarning> check_saturation_in_linear_spec(double fraction, bool claims,
+                                                              const std::string& claim,
+                                                              const GuardRailOptions& o) {
+  if (!(fraction >= 0.0 && fraction <= 1.0)) {
+    throw InputError(fmt::format(
+        "saturation check: the saturated fraction must be between 0 and 1 but is {}", fraction));
+  }
+  std::vector<GuardRailWarning> w;
+  if (claims && fraction > o.max_saturated_fraction) {
+    w.push_back({GuardRailCode::kSaturationInLinearSpec,
+                 fmt::format("the actuators saturated in {:.3g} % of the control samples of a "
+                             "scenario that claims {}: the loop left the linear regime the spec "
+                             "was designed for, so the claim rests on a nonlinear response (limit "
+                             "{:.3g} %)",
+                             100.0 * fraction, claim, 100.0 * o.max_saturated_fraction),
+                 fraction, o.max_saturated_fraction});
   }
   return w;
 }

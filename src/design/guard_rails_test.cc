@@ -31,6 +31,7 @@ TEST(GuardRails, CodesHaveStableNames) {
   EXPECT_EQ(to_string(GuardRailCode::kRiccatiIllConditioned), "riccati_ill_conditioned");
   EXPECT_EQ(to_string(GuardRailCode::kTustinNearNyquist), "tustin_near_nyquist");
   EXPECT_EQ(to_string(GuardRailCode::kSampleTimeTooSlow), "sample_time_too_slow");
+  EXPECT_EQ(to_string(GuardRailCode::kSaturationInLinearSpec), "saturation_in_linear_spec");
 }
 
 TEST(GuardRails, NearlyUncontrollablePlantWarns) {
@@ -166,6 +167,35 @@ TEST(GuardRails, ControllerSampleTimeTooSlowWarns) {
   EXPECT_EQ(w[0].threshold, 20.0);
   EXPECT_NE(w[0].message.find("too slow"), std::string::npos) << w[0].message;
   EXPECT_TRUE(check_controller_sample_time(p, 0.01).empty());  // ratio 62.8
+}
+
+TEST(GuardRails, SaturationInAScenarioClaimingALinearSpecWarns) {
+  // 12 of 400 samples clipped: fraction 0.03, above the default limit 0 (any clipping).
+  const auto w = check_saturation_in_linear_spec(12.0 / 400.0, true, "settling within 0.3 s");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].code, GuardRailCode::kSaturationInLinearSpec);
+  EXPECT_DOUBLE_EQ(w[0].value, 0.03);
+  EXPECT_EQ(w[0].threshold, 0.0);
+  EXPECT_NE(w[0].message.find("settling within 0.3 s"), std::string::npos) << w[0].message;
+  EXPECT_NE(w[0].message.find("3 %"), std::string::npos) << w[0].message;
+  // No claim, no saturation, or saturation within a tolerated fraction: no warning.
+  EXPECT_TRUE(check_saturation_in_linear_spec(0.03, false, "x").empty());
+  EXPECT_TRUE(check_saturation_in_linear_spec(0.0, true, "x").empty());
+  GuardRailOptions o;
+  o.max_saturated_fraction = 0.05;
+  EXPECT_TRUE(check_saturation_in_linear_spec(0.03, true, "x", o).empty());
+  EXPECT_THROW(check_saturation_in_linear_spec(1.5, true, "x"), InputError);
+  EXPECT_THROW(check_saturation_in_linear_spec(std::nan(""), true, "x"), InputError);
+}
+
+TEST(GuardRails, DiscreteRiccatiResidualCheck) {
+  const auto w = check_riccati_residual(1e-6);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].code, GuardRailCode::kRiccatiIllConditioned);
+  EXPECT_EQ(w[0].value, 1e-6);
+  EXPECT_EQ(w[0].threshold, 1e-10);
+  EXPECT_EQ(check_riccati_residual(std::nan("")).size(), 1u);  // a NaN residual is not accurate
+  EXPECT_TRUE(check_riccati_residual(1e-14).empty());
 }
 
 TEST(GuardRails, SoundDesignTriggersNone) {

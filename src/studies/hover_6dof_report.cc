@@ -14,6 +14,7 @@
 #include "quadlab/report/html_report.h"
 #include "quadlab/report/plots.h"
 #include "quadlab/studies/hover_6dof.h"
+#include "quadlab/studies/hover_6dof_guard_rails.h"
 
 namespace quadlab::studies {
 namespace {
@@ -93,6 +94,7 @@ Figure response_figure(const std::string& title, const std::vector<HoverReportDa
 }  // namespace
 
 void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d, StudyOutput& out) {
+  add_hover_6dof_warnings(root, out);  // the guard rails (issue 9) into results.json first
   const Json& R = out.results;
   TempDir tmp("quadlab-hover-report");
   const fs::path fig_dir = tmp.path / "figures";
@@ -236,6 +238,7 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
       !R["requirements_summary"]["redesigned"]["met"].get<bool>())
     r.warning("The redesigned loops do not meet Table 3.1: see the requirements table.");
 
+  add_warnings_section(r, R["warnings"], R["guard_rails_checked"]);
   r.heading("Step responses (Table 4.2)");
   {
     report::ResultTable t{"Step metrics of the linear loops against Table 4.2", {}};

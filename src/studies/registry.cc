@@ -16,6 +16,7 @@
 #include "quadlab/core/error.h"
 #include "quadlab/io/output.h"
 #include "quadlab/studies/hover_6dof.h"
+#include "quadlab/studies/hover_6dof_guard_rails.h"
 #include "quadlab/studies/rig_1dof.h"
 
 // git describe of the source tree when the library was built (cmake/git_describe.cmake); a build
@@ -41,23 +42,25 @@ StudyCheck check_rig_1dof(const io::ConfigNode& root) {
   c.study = "rig-1dof";
   c.data_files = {{"motors.motor4.data", s.motor4.file}, {"motors.motor2.data", s.motor2.file}};
   if (s.log) {
-    // The log's contents are checked when the study runs (columns, time, gaps); here only that
-    // it can be read, so that `check` does not pass a study whose run must fail at its last step.
-    std::ifstream log(s.log->file, std::ios::binary);
-    if (!log) {
-      throw InputError(fmt::format("{}: validation.log: cannot open '{}'", s.log->where, s.log->file));
-    }
+    // The log through the reader and checks of the run (columns, time order, gaps).
+    (void)read_rig_validation_log(*s.log);
     c.data_files.emplace_back("validation.log", s.log->file);
   }
   // The IMU noise generator of the simulations (models::Mpu6050, std::mt19937).
   c.seeds["simulation.imu.seed"] = s.imu.seed;
+  const StudyWarnings w = check_rig_1dof_designs(s);
+  c.warnings = w.warnings_json();
+  c.guard_rails_checked = w.checked_json();
   return c;
 }
 
 StudyCheck check_hover_6dof(const io::ConfigNode& root) {
-  (void)load_hover_6dof(root);
+  const Hover6dofStudy s = load_hover_6dof(root);
   StudyCheck c;
   c.study = "hover-6dof";  // deterministic: no data files, no random numbers
+  const StudyWarnings w = check_hover_6dof_designs(s);
+  c.warnings = w.warnings_json();
+  c.guard_rails_checked = w.checked_json();
   return c;
 }
 

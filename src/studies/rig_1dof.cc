@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "quadlab/core/error.h"
+#include "quadlab/design/guard_rails.h"
 #include "quadlab/design/lqi.h"
 #include "quadlab/design/lqr.h"
 #include "quadlab/design/pole_placement.h"
@@ -25,6 +26,7 @@
 #include "quadlab/lti/fit.h"
 #include "quadlab/lti/response.h"
 #include "quadlab/lti/step_info.h"
+#include "quadlab/studies/study_warnings.h"
 
 namespace quadlab::studies {
 namespace {
@@ -236,20 +238,31 @@ struct SpecTrial {
   double angle_max_deg = 0.0, rate_max_deg_s = 0.0, integral_max_deg_s = 0.0;
   lti::StepInfo info;
   double peak_command_us = 0.0;
+  double saturated_fraction = 0.0;  // control samples with a signal clipped at the limits
 };
 
 
 std::vector<double> stdv(const Eigen::Ref<const Vector>& v) { return {v.data(), v.data() + v.size()}; }
 
-// The whole study; fills `D` (the figures' series) when it is not null.
-StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
-  StudyOutput out;
-  Json& R = out.results;
-  R["study"] = "rig-1dof";
-  R["title"] = s.title;
-  R["source"] = s.source;
+// Identification, model and every design of the study (no simulation): shared by the run and by
+// `quadlab check` (check_rig_1dof_designs).
+struct RigDesigns {
+  ident::ThrustCurve c4, c2;
+  double Jx = 0.0;
+  models::Rig1DofParameters P;
+  lti::StateSpace pub, phys, physdeg, appA;
+  design::SpecsResult spec;
+  design::PlaceResult placed;       // the thesis design, on the as-published model
+  design::Type1Servo servo;
+  design::PlaceResult placed_phys;  // the same poles on the physical plant [deg]
+  design::Type1Servo servo_phys;
+  design::LqrResult lqr;            // comparison.lqr on the physical plant [deg]
+  design::LqiResult lqi;            // comparison.lqi, sampled-data at the controller's Ts
+  design::SpecsResult spec3;        // the spec poles plus a real pole at 5·ζωn
+  design::IntegralServo integral;   // integral servo placed at spec3's poles
+};
 
-  // ---- 1. identification ----
+RigDesigns design_rig(const Rig1DofStudy& s) {
   auto fit_motor = [&](const RigMotorData& m) {
     ident::ThrustCurveOptions o;
     o.unit = ident::parse_thrust_unit(m.thrust_unit);
@@ -259,7 +272,99 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       throw InputError(fmt::format("{}: motors.{}.data: {}: {}", m.where, m.name, m.file, e.what()));
     }
   };
-  const ident::ThrustCurve c4 = fit_motor(s.motor4), c2 = fit_motor(s.motor2);
+  ident::ThrustCurve c4 = fit_motor(s.motor4), c2 = fit_motor(s.motor2);
+  double Jx = s.inertia_kg_m2;
+  if (!s.inertia_given) {
+    Jx = ident::sphere_and_point_masses_inertia(
+        {s.body_mass_kg, s.body_radius_m, s.motor_mass_kg, s.arm_length_m});
+  }
+  models::Rig1DofParameters P;
+  P.inertia_kg_m2 = Jx;
+  P.arm_length_m = s.arm_length_m;
+  P.motor4 = {c4.fit.slope, c4.fit.intercept};
+  P.motor2 = {c2.fit.slope, c2.fit.intercept};
+  const auto pub = models::rig_linear_model(P, models::Rig1DofVariant::kAsPublished);
+  const auto physdeg = models::rig_linear_model(P, models::Rig1DofVariant::kPhysicalDegrees);
+  const design::SpecsResult spec = design::poles_from_specs(s.settling_time_s, s.overshoot_percent);
+  const design::PlaceResult placed = design::place(pub.A(), pub.B(), spec.poles);
+  const design::PlaceResult placed_phys = design::place(physdeg.A(), physdeg.B(), spec.poles);
+  design::SpecsOptions so;
+  so.order = 3;
+  const design::SpecsResult sp3 = design::poles_from_specs(s.settling_time_s, s.overshoot_percent, so);
+  return RigDesigns{c4,
+                    c2,
+                    Jx,
+                    P,
+                    pub,
+                    models::rig_linear_model(P, models::Rig1DofVariant::kPhysical),
+                    physdeg,
+                    models::rig_linear_model(P, models::Rig1DofVariant::kAppendixA),
+                    spec,
+                    placed,
+                    design::type1_servo(pub, placed.K),
+                    placed_phys,
+                    design::type1_servo(physdeg, placed_phys.K),
+                    design::lqr(physdeg.A(), physdeg.B(), s.lqr_Q, s.lqr_R),
+                    design::lqi_sampled(physdeg, s.controller_sample_time_s, s.lqi_Q, s.lqi_R),
+                    sp3,
+                    design::integral_servo(physdeg, sp3.poles)};
+}
+
+// The augmented continuous plant [A 0; −C 0], [B; 0] of an integral servo.
+std::pair<Matrix, Matrix> integral_augmentation(const lti::StateSpace& p) {
+  const Eigen::Index n = p.nx(), m = p.nu(), q = p.ny();
+  Matrix A = Matrix::Zero(n + q, n + q), B = Matrix::Zero(n + q, m);
+  A.topLeftCorner(n, n) = p.A();
+  A.bottomLeftCorner(q, n) = -p.C();
+  B.topRows(n) = p.B();
+  return {A, B};
+}
+
+// The design-time guard rails of every design (issue 9): controllability of the design model,
+// Riccati conditioning of the LQR/LQI designs, and the controller's sample time against the
+// designed poles of every continuous design the sampled controller runs (a direct discrete
+// design — the sampled-data LQI — accounts for its sample time and gets no such check).
+void add_design_warnings(const Rig1DofStudy& s, const RigDesigns& d, StudyWarnings& W) {
+  const double Tc = s.controller_sample_time_s;
+  W.add("controllability", design::check_controllability(d.pub.A(), d.pub.B()), "pole_placement_thesis");
+  W.add("controller sample time", design::check_controller_sample_time(d.placed.poles, Tc), "pole_placement_thesis");
+  W.add("controllability", design::check_controllability(d.physdeg.A(), d.physdeg.B()), "pole_placement_physical");
+  W.add("controller sample time", design::check_controller_sample_time(d.placed_phys.poles, Tc),
+        "pole_placement_physical");
+  W.add("controllability", design::check_controllability(d.physdeg.A(), d.physdeg.B()), "lqr");
+  W.add("riccati", design::check_riccati(d.physdeg.A(), d.physdeg.B(), s.lqr_Q, s.lqr_R, Matrix(0, 0), d.lqr.S),
+        "lqr");
+  W.add("controller sample time", design::check_controller_sample_time(d.lqr.poles, Tc), "lqr");
+  W.add("controllability", design::check_controllability(d.lqi.augmented.A(), d.lqi.augmented.B()), "lqi");
+  W.add("riccati (discrete: residual)", design::check_riccati_residual(d.lqi.lqr.residual), "lqi");
+  const auto [Ai, Bi] = integral_augmentation(d.physdeg);
+  W.add("controllability", design::check_controllability(Ai, Bi), "integral_pole_placement");
+  W.add("controller sample time", design::check_controller_sample_time(d.integral.placement.poles, Tc),
+        "integral_pole_placement");
+  for (const auto& pl : s.printed_laws) {
+    // A printed law is a gain: its closed-loop poles on the model it was designed for.
+    const Matrix Kl = pl.K;
+    W.add("controller sample time",
+          design::check_controller_sample_time(lti::poles(closed_loop(d.pub, Kl, Matrix(pl.k_r))), Tc), pl.name);
+  }
+}
+
+// The whole study; fills `D` (the figures' series) when it is not null.
+StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
+  StudyOutput out;
+  Json& R = out.results;
+  R["study"] = "rig-1dof";
+  R["title"] = s.title;
+  R["source"] = s.source;
+
+  // Every design first (identification, model, the laws compared), with their guard rails.
+  const RigDesigns designs = design_rig(s);
+  StudyWarnings W;
+  add_design_warnings(s, designs, W);
+
+  // ---- 1. identification ----
+  const ident::ThrustCurve& c4 = designs.c4;
+  const ident::ThrustCurve& c2 = designs.c2;
   Json motors = Json::array();
   for (const auto* pr : {&c4, &c2}) {
     const auto& c = *pr;
@@ -305,26 +410,18 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
   }
 
   // ---- 2. inertia ----
-  double Jx = s.inertia_kg_m2;
-  if (!s.inertia_given) {
-    Jx = ident::sphere_and_point_masses_inertia(
-        {s.body_mass_kg, s.body_radius_m, s.motor_mass_kg, s.arm_length_m});
-  }
+  const double Jx = designs.Jx;
   R["inertia"] = {{"Jx", Jx},
                   {"unit", "kg m^2"},
                   {"source", s.inertia_given ? "given" : "eq. 2.29: 2/5 m R^2 + 2 l^2 M"}};
 
-  models::Rig1DofParameters P;
-  P.inertia_kg_m2 = Jx;
-  P.arm_length_m = s.arm_length_m;
-  P.motor4 = {c4.fit.slope, c4.fit.intercept};
-  P.motor2 = {c2.fit.slope, c2.fit.intercept};
+  const models::Rig1DofParameters& P = designs.P;
 
   // ---- 3. model ----
-  const auto pub = models::rig_linear_model(P, models::Rig1DofVariant::kAsPublished);
-  const auto phys = models::rig_linear_model(P, models::Rig1DofVariant::kPhysical);
-  const auto physdeg = models::rig_linear_model(P, models::Rig1DofVariant::kPhysicalDegrees);
-  const auto appA = models::rig_linear_model(P, models::Rig1DofVariant::kAppendixA);
+  const lti::StateSpace& pub = designs.pub;
+  const lti::StateSpace& phys = designs.phys;
+  const lti::StateSpace& physdeg = designs.physdeg;
+  const lti::StateSpace& appA = designs.appA;
   auto model_json = [](const lti::StateSpace& m, const char* units) {
     const auto rk = lti::numerical_rank(lti::ctrb(m.A(), m.B()));
     return Json{{"A", matrix(m.A())}, {"B", matrix(m.B())}, {"C", matrix(m.C())},
@@ -342,14 +439,14 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       {"imbalance_torque_at_base_N_m", models::imbalance_torque_N_m(P, s.base_signal_us)}};
 
   // ---- 4. design ----
-  const design::SpecsResult spec = design::poles_from_specs(s.settling_time_s, s.overshoot_percent);
-  const design::PlaceResult placed = design::place(pub.A(), pub.B(), spec.poles);
+  const design::SpecsResult& spec = designs.spec;
+  const design::PlaceResult& placed = designs.placed;
   const Matrix K = placed.K;
-  const design::Type1Servo servo = design::type1_servo(pub, K);
+  const design::Type1Servo& servo = designs.servo;
   const lti::StepInfo design_si = lti::step_info(servo.closed_loop);
   // The same specs placed on the physical plant (firmware units): the gain the rig needed.
-  const design::PlaceResult placed_phys = design::place(physdeg.A(), physdeg.B(), spec.poles);
-  const design::Type1Servo servo_phys = design::type1_servo(physdeg, placed_phys.K);
+  const design::PlaceResult& placed_phys = designs.placed_phys;
+  const design::Type1Servo& servo_phys = designs.servo_phys;
   R["design"] = {
       {"zeta", spec.zeta},
       {"wn", spec.wn_rad_s},
@@ -418,6 +515,10 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
     for (const auto method : s.methods) {
       for (const double Ts : s.sample_times_s) {
         const auto d = lti::c2d(servo.closed_loop, Ts, method);
+        if (method == lti::Discretization::kTustin) {
+          W.add("tustin sample time", design::check_tustin_sample_time(lti::poles(servo.closed_loop), Ts),
+                "pole_placement_thesis", fmt::format("discretization tustin Ts = {} s", ts_label(Ts)));
+        }
         const auto nd = static_cast<Eigen::Index>(std::floor(s.discretization_horizon_s / Ts + 1e-9)) + 1;
         Vector td(nd);
         for (Eigen::Index k = 0; k < nd; ++k) td(k) = static_cast<double>(k) * Ts;
@@ -512,6 +613,16 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
     if (sc.reference_kind == "step") {
       const double ts = sc.reference.switch_times_s.empty() ? 0.0 : std::max(0.0, sc.reference.switch_times_s[0]);
       j["stepinfo"] = stepinfo_json(data_stepinfo(tr.t_s, tr.angle_deg, ts, 0.0));
+      // The law is the pole placement designed for the specs on the linear model: a step
+      // scenario is its claim (settling and overshoot of `design`).
+      const double clipped = s.effects.saturation
+                                 ? clipped_fraction(tr.command4_us, tr.command2_us, s.min_signal_us, s.max_signal_us)
+                                 : 0.0;
+      j["saturated_fraction"] = clipped;
+      W.add("saturation", design::check_saturation_in_linear_spec(
+                              clipped, true, fmt::format("the linear design's {:g} s settling time and {:g} % overshoot",
+                                                         s.settling_time_s, s.overshoot_percent)),
+            "pole_placement_thesis", "simulation " + sc.name);
     } else {
       j["stepinfo"] = nullptr;
     }
@@ -634,7 +745,8 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       o.step_time_s = t0;
       o.y_initial = 0.0;       // the reference before the step
       o.y_final = sgn * amp;   // and after it: the spec is on tracking, offsets included
-      SpecTrial t{qa, qr, qi, lti::step_info(tr.t_s, tr.angle_deg, o), peak_command_us(tr, s.base_signal_us)};
+      SpecTrial t{qa, qr, qi, lti::step_info(tr.t_s, tr.angle_deg, o), peak_command_us(tr, s.base_signal_us),
+                  s.effects.saturation ? clipped_fraction(tr.command4_us, tr.command2_us, lo, hi) : 0.0};
       return t;
     };
     auto meets = [&](const lti::StepInfo& si) {
@@ -673,7 +785,17 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
                                   {"integral_deg_s", t.integral_max_deg_s}}},
                   {"stepinfo", stepinfo_json(t.info)},
                   {"peak_command", t.peak_command_us},
+                  {"saturated_fraction", t.saturated_fraction},
                   {"meets_specs", meets(t.info)}};
+    };
+    // A trial that meets the specs claims them: saturation in it is a guard-rail warning.
+    auto saturation_rail = [&](const SpecTrial& t, double amp) {
+      W.add("saturation",
+            design::check_saturation_in_linear_spec(
+                t.saturated_fraction, meets(t.info),
+                fmt::format("to meet the {:g} s settling time and {:g} % overshoot specs", s.settling_time_s,
+                            s.overshoot_percent)),
+            "lqi_search", fmt::format("spec_check best LQI at a {:g}° step", amp));
     };
     const auto [best_A, n_A, met_A] = search(A);
     Json rows = Json::array();
@@ -695,7 +817,10 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
     spec_check["sensor_error_deg"] = sensor_error;
     spec_check["min_step_for_band_deg"] = A_min;
     spec_check["search"] = {{"designs", n_A}, {"meeting_specs", met_A}, {"failed_designs", failed_designs}};
-    if (best_A) spec_check["best_at_step"] = trial_json(*best_A, A);
+    if (best_A) {
+      spec_check["best_at_step"] = trial_json(*best_A, A);
+      saturation_rail(*best_A, A);
+    }
     row(fmt::format("lower bound on the settling time of a {:g}° step [s]", A), T_min, s.settling_time_s,
         T_min <= s.settling_time_s);
     row("sensor error from the gyro bias [deg] vs the 2 % band", std::abs(sensor_error), band * A,
@@ -745,6 +870,7 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       spec_check["search_at_feasible_step"] = {{"designs", n_ok}, {"meeting_specs", met_ok}};
       if (best_ok) {
         spec_check["best_at_feasible_step"] = trial_json(*best_ok, A_ok);
+        saturation_rail(*best_ok, A_ok);
         if (best_ok->info.settling_time_s && best_ok->info.overshoot_percent) {
           row(fmt::format("best LQI at a {:.1f}° step: settling time [s]", A_ok), *best_ok->info.settling_time_s,
               s.settling_time_s, *best_ok->info.settling_time_s <= s.settling_time_s);
@@ -764,6 +890,16 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
     spec_check["rows"] = rows;
     if (best_A) {
       trial(A, best_A->angle_max_deg, best_A->rate_max_deg_s, best_A->integral_max_deg_s, &tuned_Kx, &tuned_Ki);
+      {
+        // The tuned LQI's guard rails (the same design as the trial's).
+        Matrix Q = Matrix::Zero(3, 3);
+        Q(0, 0) = 1.0 / (best_A->angle_max_deg * best_A->angle_max_deg);
+        Q(1, 1) = 1.0 / (best_A->rate_max_deg_s * best_A->rate_max_deg_s);
+        Q(2, 2) = 1.0 / (best_A->integral_max_deg_s * best_A->integral_max_deg_s);
+        const auto d = design::lqi_sampled(physdeg, Ts, Q, s.lqi_R);
+        W.add("controllability", design::check_controllability(d.augmented.A(), d.augmented.B()), "lqi_tuned");
+        W.add("riccati (discrete: residual)", design::check_riccati_residual(d.lqr.residual), "lqi_tuned");
+      }
       tuned_what = fmt::format("the LQI closest to the specs on the rig at {:g}° (Bryson maxima angle {:g}°, rate "
                                "{:g} deg/s, integral {:g} deg·s), reference feedforward K_x(:,1) r",
                                A, best_A->angle_max_deg, best_A->rate_max_deg_s, best_A->integral_max_deg_s);
@@ -783,7 +919,7 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       specs.push_back({"pole_placement_physical", "the same poles placed on the physical plant",
                        std::make_unique<sim::StateFeedbackLaw>(Kp, krp, s.base_signal_us)});
     }
-    const auto lqr = design::lqr(physdeg.A(), physdeg.B(), s.lqr_Q, s.lqr_R);
+    const design::LqrResult& lqr = designs.lqr;
     {
       const design::Type1Servo sv = design::type1_servo(physdeg, lqr.K);
       const Eigen::Matrix2d Kl = lqr.K;
@@ -791,7 +927,7 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       specs.push_back({"lqr", "LQR on the physical plant (deg), type-1 servo reference gain",
                        std::make_unique<sim::StateFeedbackLaw>(Kl, krl, s.base_signal_us)});
     }
-    const auto lqi = design::lqi_sampled(physdeg, s.controller_sample_time_s, s.lqi_Q, s.lqi_R);
+    const design::LqiResult& lqi = designs.lqi;
     {
       const Eigen::Matrix2d Kx = lqi.Kx;
       const Eigen::Vector2d Ki = lqi.Ki.col(0);
@@ -807,10 +943,7 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
     }
     {
       // Integral servo by pole placement: the spec poles plus a real pole at 5·ζωn (order 3).
-      design::SpecsOptions so;
-      so.order = 3;
-      const auto sp3 = design::poles_from_specs(s.settling_time_s, s.overshoot_percent, so);
-      const auto is = design::integral_servo(physdeg, sp3.poles);
+      const design::IntegralServo& is = designs.integral;
       const Eigen::Matrix2d Kx = is.Kx;
       const Eigen::Vector2d Ki = is.Ki.col(0);
       const Eigen::Vector2d krq = is.Kx.col(0);
@@ -848,14 +981,27 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
       li.duration_s = lo.duration_s;
       const auto tl = sim::simulate_rig(P, ideal.plant, ideal.imu, *ls.law, ref, li);
       const auto sl = data_stepinfo(tl.t_s, tl.angle_deg, t0, 0.0);
+      const bool meets_linear = sl.settling_time_s && sl.overshoot_percent &&
+                                *sl.settling_time_s <= s.settling_time_s * 1.05 &&
+                                *sl.overshoot_percent <= s.overshoot_percent + 0.5;
+      // The law meets the specs on the linear sampled loop (the claim); on the rig its signals
+      // may saturate, and then that claim does not describe the rig's step.
+      const double clipped = s.effects.saturation
+                                 ? clipped_fraction(tr.command4_us, tr.command2_us, s.min_signal_us, s.max_signal_us)
+                                 : 0.0;
+      W.add("saturation",
+            design::check_saturation_in_linear_spec(
+                clipped, meets_linear,
+                fmt::format("to meet the {:g} s settling time and {:g} % overshoot specs (on the linear sampled loop)",
+                            s.settling_time_s, s.overshoot_percent)),
+            ls.name, fmt::format("comparison {:g}° step", s.comparison_step_deg));
       Json row{{"name", ls.name},
                {"description", ls.description},
                {"step_time_s", t0},
                {"stepinfo", stepinfo_json(si)},
                {"stepinfo_linear", stepinfo_json(sl)},
-               {"meets_specs_linear", sl.settling_time_s && sl.overshoot_percent &&
-                                          *sl.settling_time_s <= s.settling_time_s * 1.05 &&
-                                          *sl.overshoot_percent <= s.overshoot_percent + 0.5},
+               {"meets_specs_linear", meets_linear},
+               {"saturated_fraction", clipped},
                {"final_value", tail_mean(tr.angle_deg, 0.1)},
                {"offset_deg", tail_mean(tr.angle_deg, 0.1) - s.comparison_step_deg},
                {"offset_at_zero_reference_deg", tail_mean(tz.angle_deg, 0.1)},
@@ -876,41 +1022,18 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
   // ---- 10. validation against a log ----
   if (s.log) {
     const auto& L = *s.log;
-    io::TableReadOptions ro;
-    if (L.format == "firmware") ro.delimiter = '\t';
-    io::Table t;
-    Vector time, r, angle;
-    try {
-      t = io::read_table(L.file, ro);
-      const Eigen::Index tc = t.column_index(L.time_column);
-      io::require_increasing_time(t, tc);
-      time = t.column(L.time_column);
-      r = t.column(L.reference_column);
-      angle = t.column(L.angle_column);
-      t.column(L.pwm4_column);
-      t.column(L.pwm2_column);
-      t.column(L.rate_column);
-      if (time.size() < 3) throw InputError(fmt::format("{}: a log needs at least 3 rows, got {}", L.file, time.size()));
-      Vector dt = time.tail(time.size() - 1) - time.head(time.size() - 1);
-      Vector sorted = dt;
-      std::sort(sorted.data(), sorted.data() + sorted.size());
-      const double median = sorted(sorted.size() / 2);
-      for (Eigen::Index i = 0; i < dt.size(); ++i) {
-        if (dt(i) > L.max_gap_factor * median) {
-          throw InputError(fmt::format(
-              "{}:{}: time column '{}': gap of {} s after t = {} s (the median step is {} s; "
-              "validation.max_gap_factor = {})",
-              L.file, t.line_of_row[static_cast<std::size_t>(i + 1)], L.time_column, dt(i), time(i),
-              median, L.max_gap_factor));
-        }
-      }
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: validation.log: {}", L.where, e.what()));
-    }
+    const RigLogData log = read_rig_validation_log(L);
+    const io::Table& t = log.table;
+    const Vector& time = log.time_s;
+    const Vector& r = log.reference_deg;
+    const Vector& angle = log.angle_deg;
     const Eigen::Index n = time.size();
     // The thesis's model: the Tustin closed loop at the controller's Ts driven by the logged r
     // sample by sample (lsim(sys_zoh1, r, tempo)).
     const auto dcl = lti::c2d(servo.closed_loop, s.controller_sample_time_s, lti::Discretization::kTustin);
+    W.add("tustin sample time",
+          design::check_tustin_sample_time(lti::poles(servo.closed_loop), s.controller_sample_time_s),
+          "pole_placement_thesis", "validation: thesis model (Tustin closed loop)");
     Vector tk(n);
     for (Eigen::Index k = 0; k < n; ++k) tk(k) = static_cast<double>(k) * s.controller_sample_time_s;
     const Vector y_thesis = lti::lsim(dcl, r.transpose(), tk).y.row(0).transpose();
@@ -978,10 +1101,18 @@ StudyOutput run_study(const Rig1DofStudy& s, RigReportData* D) {
     out.files.emplace_back("validation.csv", csv({"t_s", "reference_deg", "measured_deg", "model_thesis_deg", "model_rig_deg"},
                                                  {&time, &r, &angle, &y_thesis, &yr}));
   }
+  R["warnings"] = W.warnings_json();
+  R["guard_rails_checked"] = W.checked_json();
   return out;
 }
 
 }  // namespace
+
+StudyWarnings check_rig_1dof_designs(const Rig1DofStudy& s) {
+  StudyWarnings W;
+  add_design_warnings(s, design_rig(s), W);
+  return W;
+}
 
 StudyOutput run_rig_1dof_study(const Rig1DofStudy& s) { return run_study(s, nullptr); }
 

@@ -1,6 +1,7 @@
 // Loading and validating the rig-1dof study file (docs/study-rig-1dof.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -315,6 +316,42 @@ Rig1DofStudy load_rig_1dof(const io::ConfigNode& root) {
     }
   }
   return s;
+}
+
+RigLogData read_rig_validation_log(const RigValidationLog& L) {
+  io::TableReadOptions ro;
+  if (L.format == "firmware") ro.delimiter = '\t';
+  RigLogData d;
+  try {
+    d.table = io::read_table(L.file, ro);
+    const io::Table& t = d.table;
+    const Eigen::Index tc = t.column_index(L.time_column);
+    io::require_increasing_time(t, tc);
+    d.time_s = t.column(L.time_column);
+    d.reference_deg = t.column(L.reference_column);
+    d.angle_deg = t.column(L.angle_column);
+    t.column(L.pwm4_column);
+    t.column(L.pwm2_column);
+    t.column(L.rate_column);
+    const Vector& time = d.time_s;
+    if (time.size() < 3) throw InputError(fmt::format("{}: a log needs at least 3 rows, got {}", L.file, time.size()));
+    Vector dt = time.tail(time.size() - 1) - time.head(time.size() - 1);
+    Vector sorted = dt;
+    std::sort(sorted.data(), sorted.data() + sorted.size());
+    const double median = sorted(sorted.size() / 2);
+    for (Eigen::Index i = 0; i < dt.size(); ++i) {
+      if (dt(i) > L.max_gap_factor * median) {
+        throw InputError(fmt::format(
+            "{}:{}: time column '{}': gap of {} s after t = {} s (the median step is {} s; "
+            "validation.max_gap_factor = {})",
+            L.file, t.line_of_row[static_cast<std::size_t>(i + 1)], L.time_column, dt(i), time(i),
+            median, L.max_gap_factor));
+      }
+    }
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: validation.log: {}", L.where, e.what()));
+  }
+  return d;
 }
 
 }  // namespace quadlab::studies

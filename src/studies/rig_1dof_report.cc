@@ -440,6 +440,8 @@ void add_rig_1dof_report(const Rig1DofStudy& s, const RigReportData& d, StudyOut
   if (R.contains("spec_check") && !R["spec_check"]["feasible"].get<bool>())
     r.warning(R["spec_check"]["explanation"].get<std::string>());
 
+  if (R.contains("warnings")) add_warnings_section(r, R["warnings"], R.value("guard_rails_checked", Json::array()));
+
   // Identification
   r.heading("Identification (Figures 12–13)");
   {

@@ -19,7 +19,14 @@
 //  * controller sample time too slow — the sampling frequency 2π/Ts over the fastest designed
 //    pole's frequency max |pᵢ| below `min_sampling_ratio` (digital control's rule of thumb of
 //    sampling at 20 or more times the closed-loop bandwidth; Franklin, Powell & Workman, Digital
-//    Control of Dynamic Systems, ch. 11).
+//    Control of Dynamic Systems, ch. 11);
+//  * saturation active in a scenario that claims to meet a linear spec — the fraction of control
+//    samples in which an actuator limit clipped the command, above `max_saturated_fraction`
+//    (0: any clipping), in a simulated scenario whose results claim a spec that was designed and
+//    verified on the linear model (settling time, overshoot): the loop left the linear regime, so
+//    the linear claim does not describe it;
+//  * for a discrete (DARE) design only the Riccati residual is checked (check_riccati_residual):
+//    the condition estimate above is the continuous equation's.
 #pragma once
 
 #include <string>
@@ -35,10 +42,12 @@ enum class GuardRailCode {
   kRiccatiIllConditioned,   ///< large Riccati residual or condition estimate
   kTustinNearNyquist,       ///< closed-loop poles close to the Nyquist frequency of a Tustin map
   kSampleTimeTooSlow,       ///< the controller samples too slowly for the designed poles
+  kSaturationInLinearSpec,  ///< actuators saturated in a scenario that claims a linear spec
 };
 
 /// Stable snake_case name of a code, as written into results.json ("nearly_uncontrollable",
-/// "riccati_ill_conditioned", "tustin_near_nyquist", "sample_time_too_slow").
+/// "riccati_ill_conditioned", "tustin_near_nyquist", "sample_time_too_slow",
+/// "saturation_in_linear_spec").
 std::string to_string(GuardRailCode code);
 
 /// One guard-rail finding.
@@ -62,6 +71,8 @@ struct GuardRailOptions {
   double max_tustin_nyquist_fraction = 0.25;
   /// kSampleTimeTooSlow when (2π/Ts)/max |p| is below this.
   double min_sampling_ratio = 20.0;
+  /// kSaturationInLinearSpec when the fraction of saturated control samples exceeds this.
+  double max_saturated_fraction = 0.0;
 };
 
 /// Nearly-uncontrollable check of (A, B): A n×n, B n×m. Returns one kNearlyUncontrollable warning
@@ -103,5 +114,23 @@ std::vector<GuardRailWarning> check_tustin_sample_time(const ComplexVector& pole
 /// `Ts_s` the controller's sample time [s]. Throws InputError as check_tustin_sample_time.
 std::vector<GuardRailWarning> check_controller_sample_time(const ComplexVector& poles, double Ts_s,
                                                            const GuardRailOptions& options = {});
+
+/// Residual-only Riccati check of a design whose condition cannot be estimated here (a discrete
+/// DARE design, see the file comment): `relative_residual` as LqrResult::residual. Returns one
+/// kRiccatiIllConditioned warning when it exceeds `max_riccati_residual` (or is not a number).
+std::vector<GuardRailWarning> check_riccati_residual(double relative_residual,
+                                                     const GuardRailOptions& options = {});
+
+/// Saturation check of one simulated scenario: `saturated_fraction` ∈ [0, 1] is the fraction of
+/// its control samples in which an actuator limit clipped the command; `claims_linear_spec` says
+/// whether the results claim that the scenario meets a spec of the linear design (e.g. "settles
+/// within 0.3 s with at most 1 % overshoot"), described by `claim` (a phrase for the message).
+/// Returns one kSaturationInLinearSpec warning (value: the fraction) when the claim is made and
+/// the fraction exceeds `max_saturated_fraction`; none otherwise. Throws InputError if the
+/// fraction is not in [0, 1].
+std::vector<GuardRailWarning> check_saturation_in_linear_spec(double saturated_fraction,
+                                                              bool claims_linear_spec,
+                                                              const std::string& claim,
+                                                              const GuardRailOptions& options = {});
 
 }  // namespace quadlab::design

@@ -41,14 +41,22 @@ struct StudyCheck {
   /// Seeds of the study's random-number generators, {dotted field: seed}, defaults included;
   /// an empty object for a deterministic study.
   io::Json seeds = io::Json::object();
+  /// Design-time guard-rail warnings (controllability, Riccati conditioning, controller sample
+  /// time; as results.json's `warnings`, see study_warnings.h): the designs are computed, the
+  /// simulations are not.
+  io::Json warnings = io::Json::array();
+  /// The design-time checks that ran (as results.json's `guard_rails_checked`).
+  io::Json guard_rails_checked = io::Json::array();
 };
 
 /// Runs a study from its parsed file (the root node). Throws InputError (bad file or data) or
 /// NumericalError.
 using StudyRunner = StudyOutput (*)(const io::ConfigNode& root);
 
-/// Loads and validates a study from its parsed file (every field, and the data files it names)
-/// without running any design or simulation. Throws InputError like the runner would.
+/// Loads and validates a study from its parsed file (every field, every data file it names through
+/// the readers the run uses, and the designs with their design-time guard rails) without running
+/// any simulation. Throws InputError (or NumericalError for a design that fails) like the runner
+/// would.
 using StudyChecker = StudyCheck (*)(const io::ConfigNode& root);
 
 /// One row of the study table.
@@ -66,8 +74,10 @@ const std::vector<StudyEntry>& registered_studies();
 /// the key is missing or names no known study (with the list of known studies and a suggestion).
 const StudyEntry& study_entry(const io::ConfigNode& root);
 
-/// Validates a parsed study file without running it: dispatch on `study:` and the study's
-/// loader (types, units, ranges, unknown keys, data files). Throws InputError.
+/// Validates a parsed study file without running its simulations: dispatch on `study:`, the
+/// study's loader (types, units, ranges, unknown keys, weights), every data file through the
+/// reader the run uses, and the designs (InputError / NumericalError as the run would throw,
+/// design-time guard-rail warnings in the result).
 StudyCheck check_study(const io::ConfigNode& root);
 
 /// Loads `path` and checks it (check_study). Throws InputError.

@@ -14,11 +14,13 @@
 
 #include "quadlab/core/types.h"
 #include "quadlab/io/config.h"
+#include "quadlab/io/table.h"
 #include "quadlab/lti/c2d.h"
 #include "quadlab/lti/step_info.h"
 #include "quadlab/models/rig_1dof.h"
 #include "quadlab/sim/rig_sampled_loop.h"
 #include "quadlab/studies/registry.h"
+#include "quadlab/studies/study_warnings.h"
 
 namespace quadlab::studies {
 
@@ -79,6 +81,20 @@ struct RigValidationLog {
   std::string angle_column = "6";      ///< filtered angle [deg] column
   double max_gap_factor = 3.0;  ///< a time step above factor × median is a gap (InputError)
 };
+
+/// The validation log as read for the study: the table and its time, reference and angle columns.
+struct RigLogData {
+  io::Table table;         ///< every column, with the reader's warnings and line numbers
+  Vector time_s;           ///< time column [s], strictly increasing, no gaps
+  Vector reference_deg;    ///< reference column [deg]
+  Vector angle_deg;        ///< angle column [deg]
+};
+
+/// Reads `log` through the table reader (tab-separated for the firmware format) and checks it as
+/// the study needs it: the six columns exist, time strictly increases, at least 3 rows, and no
+/// time step above max_gap_factor × the median step. Used by the run and by `quadlab check`.
+/// Throws InputError "STUDY:L:C: validation.log: LOG:LINE: …".
+RigLogData read_rig_validation_log(const RigValidationLog& log);
 
 /// Parameters of the simulator that makes the shipped synthetic log (`quadlab rig-log`).
 struct RigSyntheticLogSpec {
@@ -231,7 +247,17 @@ struct RigRunOptions {
 /// the study file). Throws InputError "FILE:LINE:COL: field ..." on any problem.
 Rig1DofStudy load_rig_1dof(const io::ConfigNode& root);
 
+/// The design-time part of the study without any simulation (what `quadlab check` runs): the
+/// thrust-curve fits, the model, every design (pole placement as published and physical, LQR,
+/// sampled-data LQI, integral servo) and their design-time guard rails (controllability,
+/// Riccati conditioning, controller sample time against the designed poles). Throws InputError
+/// for thrust data that cannot be fitted, NumericalError for a design that fails (e.g. a plant
+/// that is not stabilizable).
+StudyWarnings check_rig_1dof_designs(const Rig1DofStudy& study);
+
 /// Runs every step and returns results.json plus the time-series CSV files (no figures).
+/// results.json gets `warnings` (the numerical guard rails of every design and scenario, see
+/// study_warnings.h) and `guard_rails_checked`.
 StudyOutput run_rig_1dof_study(const Rig1DofStudy& study);
 
 /// Runs every step; with `options.report` also the figures and report.html

@@ -31,6 +31,18 @@ void BM_Sim6dofFast(benchmark::State& state) {
 }
 BENCHMARK(BM_Sim6dofFast)->Unit(benchmark::kMillisecond);
 
+// The general stage-by-stage path (HoverLqiSimulator::run_stagewise, the single engine's loop
+// before the restructured small-angle step): the baseline of BM_Sim6dofFast in the same run.
+void BM_Sim6dofStagewise(benchmark::State& state) {
+  const HoverLqiSimulator sim(workload());
+  for (auto _ : state) {
+    LoopState s = sim.run_stagewise(LoopState::Zero(), 0, workload().steps);
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetItemsProcessed(state.iterations() * workload().steps);
+}
+BENCHMARK(BM_Sim6dofStagewise)->Unit(benchmark::kMillisecond);
+
 void BM_Sim6dofPlain(benchmark::State& state) {
   const HoverLqiWorkload& w = workload();
   for (auto _ : state) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "quadlab/core/error.h"
 #include "quadlab/lti/analysis.h"
 #include "quadlab/sim/hover_lqi_reference.h"
@@ -44,6 +46,78 @@ TEST(HoverLqiLoop, DenseFallbackWhenGainHasNoBlockStructure) {
   const HoverLqiSimulator sim(w);
   EXPECT_FALSE(sim.uses_block_gain());
   EXPECT_LT((sim.run() - simulate_hover_lqi_plain(w, LoopState::Zero(), 0, w.steps)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((sim.run_stagewise(LoopState::Zero(), 0, w.steps) - simulate_hover_lqi_plain(w, LoopState::Zero(), 0, w.steps))
+                .cwiseAbs().maxCoeff(),
+            1e-9);
+}
+
+// A start away from hover: roll, pitch and rates nonzero, yaw 2.5 rad (beyond π/4, so the stage
+// angles' sin/cos take the argument reduction) and integrators preloaded.
+LoopState perturbed_start() {
+  LoopState s0 = LoopState::Zero();
+  s0[models::kX] = 0.4;
+  s0[models::kY] = -0.2;
+  s0[models::kZ] = 0.3;
+  s0[models::kVx] = 0.2;
+  s0[models::kVz] = -0.1;
+  s0[models::kPhi] = 0.3;
+  s0[models::kTheta] = -0.2;
+  s0[models::kPsi] = 2.5;
+  s0[models::kP] = 0.5;
+  s0[models::kQ] = -0.3;
+  s0[models::kR] = 0.8;
+  s0[kXiX] = 0.05;
+  s0[kXiPsi] = -0.1;
+  return s0;
+}
+
+TEST(HoverLqiLoop, RestructuredStepEqualsStagewiseAndPlainFromAPerturbedStart) {
+  HoverLqiWorkload w = issue8_workload();
+  w.steps = 4000;
+  const HoverLqiSimulator sim(w);
+  ASSERT_TRUE(sim.uses_restructured_step());
+  const LoopState s0 = perturbed_start();
+  const LoopState fast = sim.run(s0, 0, w.steps);
+  // Rounding differences only (re-associated RK4 sums, closed-form translational stages, fdlibm vs
+  // libm sin/cos): the issue's 1e-9.
+  EXPECT_LT((fast - simulate_hover_lqi_plain(w, s0, 0, w.steps)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((fast - sim.run_stagewise(s0, 0, w.steps)).cwiseAbs().maxCoeff(), 1e-9);
+  // The yaw excursion was real and has been regulated away (the test is not comparing rest states).
+  EXPECT_LT(std::abs(fast[models::kPsi]), 0.5);
+  EXPECT_GT(std::abs(fast[kXiPsi] - s0[kXiPsi]), 0.1);
+  // Starting later on the helix (t = 7.5 s): the reference phase also needs the reduction.
+  const LoopState later = sim.run(s0, 7500, 2000);
+  EXPECT_LT((later - simulate_hover_lqi_plain(w, s0, 7500, 2000)).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(HoverLqiLoop, EveryInstructionSetPathGivesTheSameBits) {
+  // run() picks AVX2 when the CPU has it; the baseline (SSE2) path performs the same IEEE
+  // operations lane for lane without FMA, so the results are identical, not merely close.
+  HoverLqiWorkload w = issue8_workload();
+  w.steps = 3000;
+  const HoverLqiSimulator sim(w);
+  const LoopState s0 = perturbed_start();
+  EXPECT_EQ(sim.run(s0, 0, w.steps), sim.run_baseline_isa(s0, 0, w.steps)) << "run() path " << HoverLqiSimulator::isa();
+  w.K(models::kU1, models::kX) = 1e-3;  // dense-gain instantiation too
+  const HoverLqiSimulator dense(w);
+  ASSERT_FALSE(dense.uses_block_gain());
+  EXPECT_EQ(dense.run(s0, 0, w.steps), dense.run_baseline_isa(s0, 0, w.steps));
+}
+
+TEST(HoverLqiLoop, FullEulerKinematicsTakesTheGeneralStagewisePath) {
+  HoverLqiWorkload w = issue8_workload();
+  w.params.kinematics = models::Kinematics::kFullEuler;
+  w.steps = 3000;
+  const HoverLqiSimulator sim(w);
+  EXPECT_FALSE(sim.uses_restructured_step());
+  const LoopState s0 = perturbed_start();
+  const LoopState full = sim.run(s0, 0, w.steps);
+  EXPECT_EQ(full, sim.run_stagewise(s0, 0, w.steps));
+  EXPECT_LT((full - simulate_hover_lqi_plain(w, s0, 0, w.steps)).cwiseAbs().maxCoeff(), 1e-9);
+  // The kinematics matter from this start: the small-angle run ends elsewhere.
+  HoverLqiWorkload ws = w;
+  ws.params.kinematics = models::Kinematics::kSmallAngle;
+  EXPECT_GT((HoverLqiSimulator(ws).run(s0, 0, w.steps) - full).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(HoverLqiLoop, RejectsBadWorkload) {

@@ -11,11 +11,16 @@
 // z_r = −0.3t) and zeros elsewhere, and K (4×16) is the LQR gain of the augmented hover model
 // (hover_lqi_augmented_model) with Q = I₁₆, R = I₄.
 //
-// HoverLqiSimulator is the fast engine: fixed-size types, no allocation, the Euler angles' sin/cos
-// once per stage (sim/fast_math.h), the helix's sin/cos once per step (the half- and full-step
-// values by an exact angle-addition rotation), and the block structure of K (altitude, yaw and
-// lateral channels decouple at hover) exploited when K has it. The plain reference implementation
-// it is tested against (to 1e-9) is sim/hover_lqi_reference.h.
+// HoverLqiSimulator is the fast engine: fixed-size types, no allocation, the helix's sin/cos once
+// per step (the half- and full-step values by an exact angle-addition rotation), and the block
+// structure of K (altitude, yaw and lateral channels decouple at hover) exploited when K has it.
+// With small-angle kinematics (the workload's) the RK4 step is restructured so that its sines and
+// cosines do not form a serial chain: the rotational subsystem (φ θ ψ p q r) needs no trigonometry
+// and, with the input held, does not depend on position or velocity, so its four stages come first;
+// the twelve sin/cos of the four stages' angles are then independent and evaluated two stages per
+// SSE2 vector (sincos_fast_lanes, sim/fast_math.h); the translational stages have a closed form.
+// Other kinematics take the general stage-by-stage RK4 (run_stagewise). The plain reference
+// implementation both are tested against (to 1e-9) is sim/hover_lqi_reference.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -63,6 +68,22 @@ class HoverLqiSimulator {
   LoopState run(const LoopState& s0, long first_step, long steps) const;
   /// Runs workload.steps steps from rest at the origin (s = 0, t = 0).
   LoopState run() const { return run(LoopState::Zero(), 0, workload_.steps); }
+  /// The general path, what run() uses for full-Euler kinematics: stage-by-stage RK4 through
+  /// models::quadrotor_derivative, the Euler angles' sin/cos (sincos_fast) once per stage. Same
+  /// arguments and result as run() (equal to rounding); public as the benchmark baseline of the
+  /// restructured small-angle step and for tests.
+  LoopState run_stagewise(const LoopState& s0, long first_step, long steps) const;
+
+  /// run() restricted to the x86-64 baseline instruction set (SSE2) even when the CPU has AVX2:
+  /// the same bits as run() (no FMA on either path). For the test of that and for benchmarks.
+  LoopState run_baseline_isa(const LoopState& s0, long first_step, long steps) const;
+  /// The code path run() takes for the restructured step on this CPU: "avx2" or "sse2".
+  static const char* isa();
+
+  /// True when run() takes the restructured small-angle step (params.kinematics is kSmallAngle).
+  bool uses_restructured_step() const {
+    return workload_.params.kinematics == models::Kinematics::kSmallAngle;
+  }
 
   /// True when K's off-block entries are all ≤ 1e-12·max|K| and the block-sparse product is used.
   bool uses_block_gain() const { return block_gain_; }

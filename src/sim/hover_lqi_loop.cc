@@ -59,149 +59,149 @@ HoverLqiSimulator::HoverLqiSimulator(const HoverLqiWorkload& workload) : workloa
 
 namespace {
 
+// The 4-lane helpers below take and return 32-byte vectors; they have internal linkage and are
+// always inlined, so the baseline-vs-AVX calling-convention note (-Wpsabi) does not concern them.
+#pragma GCC diagnostic ignored "-Wpsabi"
 typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4i __attribute__((vector_size(32)));
 
-// Per-run constants of the restructured step, copied into the loop's frame so that the state
-// stores cannot alias them.
+// Lane permutations (GCC vector shuffles: vpermpd / vunpck / vperm2f128 with AVX2).
+QUADLAB_ALWAYS_INLINE v4d lane(const v4d& v, int l) { return __builtin_shuffle(v, v4i{l, l, l, l}); }
+
+// Per-run constants of the restructured step. The state is held in five 4-lane vectors
+//   X = [x y z 0], V = [vx vy vz 0], E = [φ θ ψ 0], W = [p q r 0], Xi = [ξx ξy ξz ξψ];
+// the input in the lane order [U2 U3 U4 U1] (the moments line up with p q r).
 struct StepConstants {
   double h, hh, h6, hsq6, hsq2, hcube12;  // h, h/2, h/6, h²/6, h²/2, h³/12
-  double hover, mass, grav;
-  double jr_omega, dzy, dxz, dyx, inv_ixx, inv_iyy, inv_izz;
+  double mass, grav;
   double sh, ch, sf, cf;  // sin/cos of the helix phase advance over h/2 and h
-  double K[4][kLoopStateSize];
+  v4d inv_inertia;        // [1/Ixx 1/Iyy 1/Izz 0]
+  v4d gyro_d, gyro_e;     // ω̇ = u/I − [q p p]·([r r q]·gyro_d + gyro_e), see rotational_rates
+  v4d ubar;               // [0 0 0 m g]
+  v4d Kcol[16];           // columns of K, rows as [U2 U3 U4 U1], for X, V, E, W (3 lanes) and Xi (4)
 };
 
-// u_k = ū − K (s_k − s_ref(t_k)) with the velocity and position terms, which arrive last in the
-// step's dependency chain, added last.
-template <bool kBlockGain>
-QUADLAB_ALWAYS_INLINE void sampled_control(const StepConstants& c, const double* e, double u[4]) {
-  if constexpr (kBlockGain) {
-    const double* k1 = c.K[kU1];
-    u[kU1] = c.hover - ((k1[kXiZ] * e[kXiZ] + k1[kZ] * e[kZ]) + k1[kVz] * e[kVz]);
-    for (int i = kU2; i <= kU3; ++i) {
-      const double* ki = c.K[i];
-      const double early = (ki[kPhi] * e[kPhi] + ki[kTheta] * e[kTheta]) + (ki[kXiX] * e[kXiX] + ki[kXiY] * e[kXiY]);
-      const double late = ((ki[kX] * e[kX] + ki[kY] * e[kY]) + (ki[kP] * e[kP] + ki[kQ] * e[kQ])) +
-                          (ki[kVx] * e[kVx] + ki[kVy] * e[kVy]);
-      u[i] = -(early + late);
-    }
-    const double* k4 = c.K[kU4];
-    u[kU4] = -((k4[kPsi] * e[kPsi] + k4[kXiPsi] * e[kXiPsi]) + k4[kR] * e[kR]);
-  } else {
-    for (int i = 0; i < 4; ++i) {
-      const double* ki = c.K[i];
-      double t[kLoopStateSize];
-      for (int j = 0; j < kLoopStateSize; ++j) t[j] = ki[j] * e[j];
-      for (int w = 1; w < kLoopStateSize; w *= 2)
-        for (int j = 0; j + w < kLoopStateSize; j += 2 * w) t[j] += t[j + w];
-      u[i] = -t[0];
-    }
-    u[kU1] += c.hover;
-  }
+// ω̇ of eq. 2.33 for rates w = [p q r 0] and scaled moments m = [U2/Ixx U3/Iyy U4/Izz 0]:
+//   ṗ = U2/Ixx − q (r (Izz − Iyy) + Jr Ω)/Ixx,  q̇ = U3/Iyy − p (r (Ixx − Izz) − Jr Ω)/Iyy,
+//   ṙ = U4/Izz − p (q (Iyy − Ixx))/Izz.
+QUADLAB_ALWAYS_INLINE v4d rotational_rates(const StepConstants& c, const v4d& m, const v4d& w) {
+  const v4d a = __builtin_shuffle(w, v4i{1, 0, 0, 3});
+  const v4d b = __builtin_shuffle(w, v4i{2, 2, 1, 3});
+  return m - a * (b * c.gyro_d + c.gyro_e);
 }
 
 // One RK4 step of the small-angle loop at step index k, restructured (hover_lqi_loop.h):
-//   rotational stages j = 1..4 (held input):   ω_1 = ω,  ω_j = ω + c_j ω̇_{j−1},  ω̇_j = f_rot(ω_j, u)
-//                                               η_1 = η,  η_j = η + c_j ω_{j−1}       (η = φ θ ψ)
-//   accelerations a_j = f_acc(η_j, U1)  (the 12 sin/cos: stages 1, 2 and 3, 4 in SSE2 lanes)
+//   rotational stages j = 1..4 (held input):   W_1 = W,  W_j = W + c_j Ẇ_{j−1},  Ẇ_j = f_rot(W_j, u)
+//                                               E_1 = E,  E_j = E + c_j W_{j−1}
+//   accelerations a_j = f_acc(E_j, U1): the 12 sin/cos as [φ₁..φ₄], [θ₁..θ₄], [ψ₁..ψ₄]
 //   RK4 of ẋ = v, v̇ = a_j, ξ̇ = x − x_r(t_j) in closed form:
 //     x' = x + h v + h²/6 (a₁ + a₂ + a₃),  v' = v + h/6 (a₁ + 2a₂ + 2a₃ + a₄),
 //     ξ' = ξ + h x + h²/2 v + h³/12 (a₁ + a₂) − h/6 (x_r(t) + 4 x_r(t + h/2) + x_r(t + h)),
 // the last from the stage positions x, x + h/2 v, x + h/2 (v + h/2 a₁), x + h (v + h/2 a₂). The same
 // RK4 step as the plain reference's, re-associated (rounding differences only).
-template <bool kBlockGain>
-QUADLAB_ALWAYS_INLINE void small_angle_step(const StepConstants& c, double* s, long k) {
+QUADLAB_ALWAYS_INLINE void small_angle_step(const StepConstants& c, v4d& X, v4d& V, v4d& E, v4d& W, v4d& Xi,
+                                            long k) {
+  const v4d zero = {};
   // Reference at t, t + h/2, t + h (off the state's dependency chain).
   const double t = static_cast<double>(k) * c.h;
   double s0r, c0r;
   sincos_fast(0.1 * t, s0r, c0r);
-  const double ref[3][3] = {{s0r, s0r * c.ch + c0r * c.sh, s0r * c.cf + c0r * c.sf},
-                            {c0r, c0r * c.ch - s0r * c.sh, c0r * c.cf - s0r * c.sf},
-                            {-0.3 * t, -0.3 * (t + c.hh), -0.3 * (t + c.h)}};
+  const double xrh = s0r * c.ch + c0r * c.sh, xrf = s0r * c.cf + c0r * c.sf;
+  const double yrh = c0r * c.ch - s0r * c.sh, yrf = c0r * c.cf - s0r * c.sf;
+  const double zr0 = -0.3 * t, zrh = -0.3 * (t + c.hh), zrf = -0.3 * (t + c.h);
+  const v4d ref_sum = {(s0r + xrf) + 4.0 * xrh, (c0r + yrf) + 4.0 * yrh, (zr0 + zrf) + 4.0 * zrh, 0.0};
 
-  double e[kLoopStateSize];
-  for (int i = 0; i < kLoopStateSize; ++i) e[i] = s[i];
-  e[kX] -= ref[0][0];
-  e[kY] -= ref[1][0];
-  e[kZ] -= ref[2][0];
-  e[kVx] -= 0.1 * c0r;
-  e[kVy] += 0.1 * s0r;
-  e[kVz] += 0.3;
-  double u[4];
-  sampled_control<kBlockGain>(c, e, u);
+  // Sampled control u = ū − K (s − s_ref), K column by column; the groups that arrive last in the
+  // step's dependency chain (V, X) are added last.
+  const v4d ex = X - v4d{s0r, c0r, zr0, 0.0};
+  const v4d ev = V - v4d{0.1 * c0r, -0.1 * s0r, -0.3, 0.0};
+  const v4d* K = c.Kcol;
+  const v4d k_xi = (K[12] * lane(Xi, 0) + K[13] * lane(Xi, 1)) + (K[14] * lane(Xi, 2) + K[15] * lane(Xi, 3));
+  const v4d k_e = (K[6] * lane(E, 0) + K[7] * lane(E, 1)) + K[8] * lane(E, 2);
+  const v4d k_w = (K[9] * lane(W, 0) + K[10] * lane(W, 1)) + K[11] * lane(W, 2);
+  const v4d k_x = (K[0] * lane(ex, 0) + K[1] * lane(ex, 1)) + K[2] * lane(ex, 2);
+  const v4d k_v = (K[3] * lane(ev, 0) + K[4] * lane(ev, 1)) + K[5] * lane(ev, 2);
+  const v4d u = c.ubar - (((k_xi + k_e) + k_w) + (k_x + k_v));  // [U2 U3 U4 U1]
 
-  // Rotational stages: rate[j][a] = ω_j, drate[j][a] = ω̇_j, ang[j][a] = η_j (a = x, y, z axis).
-  double rate[4][3], drate[4][3], ang[4][3];
-  const double cst[4] = {0.0, c.hh, c.hh, c.h};
-#pragma GCC unroll 4
-  for (int j = 0; j < 4; ++j) {
-#pragma GCC unroll 3
-    for (int a = 0; a < 3; ++a) {
-      if (j == 0) {
-        rate[0][a] = s[kP + a];
-        ang[0][a] = s[kPhi + a];
-      } else {
-        rate[j][a] = s[kP + a] + cst[j] * drate[j - 1][a];
-        ang[j][a] = s[kPhi + a] + cst[j] * rate[j - 1][a];
-      }
-    }
-    const double p = rate[j][0], q = rate[j][1], r = rate[j][2];
-    drate[j][0] = (u[kU2] - q * (r * c.dzy + c.jr_omega)) * c.inv_ixx;
-    drate[j][1] = (u[kU3] + p * (c.jr_omega - r * c.dxz)) * c.inv_iyy;
-    drate[j][2] = (u[kU4] - (p * q) * c.dyx) * c.inv_izz;
-  }
+  // Rotational stages.
+  const v4d m = u * c.inv_inertia;
+  const v4d W1 = W, E1 = E;
+  const v4d D1 = rotational_rates(c, m, W1);
+  const v4d W2 = W + c.hh * D1, E2 = E + c.hh * W1;
+  const v4d D2 = rotational_rates(c, m, W2);
+  const v4d W3 = W + c.hh * D2, E3 = E + c.hh * W2;
+  const v4d D3 = rotational_rates(c, m, W3);
+  const v4d W4 = W + c.h * D3, E4 = E + c.h * W3;
+  const v4d D4 = rotational_rates(c, m, W4);
 
-  // Accelerations of the four stages, one stage per lane.
-  const double tpm = u[kU1] / c.mass;
-  v4d sn[3], cs[3];
-#pragma GCC unroll 3
-  for (int a = 0; a < 3; ++a) sincos_fast_lanes(v4d{ang[0][a], ang[1][a], ang[2][a], ang[3][a]}, sn[a], cs[a]);
-  const v4d cphi_sth = cs[0] * sn[1];
-  const v4d acc[3] = {-(cphi_sth * cs[2] + sn[0] * sn[2]) * tpm, -(cphi_sth * sn[2] - sn[0] * cs[2]) * tpm,
-                      c.grav - (cs[0] * cs[1]) * tpm};
+  // Stage angles transposed to one stage per lane, their sin/cos, the accelerations.
+  const v4d t12lo = __builtin_shuffle(E1, E2, v4i{0, 4, 2, 6});  // φ1 φ2 ψ1 ψ2
+  const v4d t12hi = __builtin_shuffle(E1, E2, v4i{1, 5, 3, 7});  // θ1 θ2 0 0
+  const v4d t34lo = __builtin_shuffle(E3, E4, v4i{0, 4, 2, 6});
+  const v4d t34hi = __builtin_shuffle(E3, E4, v4i{1, 5, 3, 7});
+  v4d sphi, cphi, sth, cth, spsi, cpsi;
+  sincos_fast_lanes(__builtin_shuffle(t12lo, t34lo, v4i{0, 1, 4, 5}), sphi, cphi);
+  sincos_fast_lanes(__builtin_shuffle(t12hi, t34hi, v4i{0, 1, 4, 5}), sth, cth);
+  const v4d psi = __builtin_shuffle(t12lo, t34lo, v4i{2, 3, 6, 7});
+  sincos_fast_lanes(psi, spsi, cpsi);
+  const double tpm = u[3] / c.mass;
+  const v4d cphi_sth = cphi * sth;
+  const v4d ax = -(cphi_sth * cpsi + sphi * spsi) * tpm;
+  const v4d ay = -(cphi_sth * spsi - sphi * cpsi) * tpm;
+  const v4d az = c.grav - (cphi * cth) * tpm;
+  // Back to one vector per stage: A_j = [ax ay az 0] of stage j.
+  const v4d u0 = __builtin_shuffle(ax, ay, v4i{0, 4, 2, 6});  // ax1 ay1 ax3 ay3
+  const v4d u1 = __builtin_shuffle(ax, ay, v4i{1, 5, 3, 7});  // ax2 ay2 ax4 ay4
+  const v4d u2 = __builtin_shuffle(az, zero, v4i{0, 4, 2, 6});
+  const v4d u3 = __builtin_shuffle(az, zero, v4i{1, 5, 3, 7});
+  const v4d A1 = __builtin_shuffle(u0, u2, v4i{0, 1, 4, 5});
+  const v4d A2 = __builtin_shuffle(u1, u3, v4i{0, 1, 4, 5});
+  const v4d A3 = __builtin_shuffle(u0, u2, v4i{2, 3, 6, 7});
+  const v4d A4 = __builtin_shuffle(u1, u3, v4i{2, 3, 6, 7});
 
-#pragma GCC unroll 3
-  for (int a = 0; a < 3; ++a) {
-    const v4d A = acc[a];
-    const double x = s[kX + a], v = s[kVx + a];
-    const double a12 = A[0] + A[1];
-    s[kX + a] = x + (c.h * v + c.hsq6 * (a12 + A[2]));
-    s[kVx + a] = v + c.h6 * ((A[0] + 2.0 * A[1]) + (2.0 * A[2] + A[3]));
-    const double rsum = (ref[a][0] + ref[a][2]) + 4.0 * ref[a][1];
-    s[kXiX + a] = s[kXiX + a] + ((c.h * x + (c.hsq2 * v + c.hcube12 * a12)) - c.h6 * rsum);
-    s[kPhi + a] = s[kPhi + a] + c.h6 * ((rate[0][a] + 2.0 * rate[1][a]) + (2.0 * rate[2][a] + rate[3][a]));
-    s[kP + a] = s[kP + a] + c.h6 * (((drate[0][a] + 2.0 * drate[1][a]) + 2.0 * drate[2][a]) + drate[3][a]);
-  }
-  s[kXiPsi] = s[kXiPsi] + c.h6 * ((ang[0][2] + 2.0 * ang[1][2]) + (2.0 * ang[2][2] + ang[3][2]));
+  // RK4 update. Lane 3 of Xi is ξψ, whose stage derivatives are the stage yaw angles.
+  const v4d esum = (E1 + 2.0 * E2) + (2.0 * E3 + E4);  // lane 2: ψ₁ + 2ψ₂ + 2ψ₃ + ψ₄
+  const v4d xi_ref = __builtin_shuffle(ref_sum, -esum, v4i{0, 1, 2, 6});
+  const v4d a12 = A1 + A2;
+  Xi = Xi + ((c.h * X + (c.hsq2 * V + c.hcube12 * a12)) - c.h6 * xi_ref);
+  X = X + (c.h * V + c.hsq6 * (a12 + A3));
+  V = V + c.h6 * ((A1 + 2.0 * A2) + (2.0 * A3 + A4));
+  E = E + c.h6 * ((W1 + 2.0 * W2) + (2.0 * W3 + W4));
+  W = W + c.h6 * (((D1 + 2.0 * D2) + 2.0 * D3) + D4);
 }
 
-template <bool kBlockGain>
 QUADLAB_ALWAYS_INLINE LoopState run_small_angle(const StepConstants& constants, const LoopState& s0,
                                                 long first_step, long steps) {
   const StepConstants c = constants;
-  double s[kLoopStateSize];
-  for (int i = 0; i < kLoopStateSize; ++i) s[i] = s0[i];
-  for (long k = first_step; k < first_step + steps; ++k) small_angle_step<kBlockGain>(c, s, k);
+  v4d X = {s0[kX], s0[kY], s0[kZ], 0.0};
+  v4d V = {s0[kVx], s0[kVy], s0[kVz], 0.0};
+  v4d E = {s0[kPhi], s0[kTheta], s0[kPsi], 0.0};
+  v4d W = {s0[kP], s0[kQ], s0[kR], 0.0};
+  v4d Xi = {s0[kXiX], s0[kXiY], s0[kXiZ], s0[kXiPsi]};
+  for (long k = first_step; k < first_step + steps; ++k) small_angle_step(c, X, V, E, W, Xi, k);
   LoopState out;
-  for (int i = 0; i < kLoopStateSize; ++i) out[i] = s[i];
+  for (int a = 0; a < 3; ++a) {
+    out[kX + a] = X[a];
+    out[kVx + a] = V[a];
+    out[kPhi + a] = E[a];
+    out[kP + a] = W[a];
+  }
+  for (int a = 0; a < 4; ++a) out[kXiX + a] = Xi[a];
   return out;
 }
 
 // The loop compiled twice: for the x86-64 baseline (SSE2: each 4-lane vector is two registers) and,
 // chosen at run time, for AVX2 (one register, three-operand instructions). No FMA in either, so
 // both round identically (tested).
-LoopState run_small_angle_baseline(const StepConstants& c, bool block_gain, const LoopState& s0,
-                                   long first_step, long steps) {
-  return block_gain ? run_small_angle<true>(c, s0, first_step, steps)
-                    : run_small_angle<false>(c, s0, first_step, steps);
+LoopState run_small_angle_baseline(const StepConstants& c, const LoopState& s0, long first_step, long steps) {
+  return run_small_angle(c, s0, first_step, steps);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
 #define QUADLAB_SIM_AVX2_PATH 1
-__attribute__((target("avx2"))) LoopState run_small_angle_avx2(const StepConstants& c, bool block_gain,
-                                                               const LoopState& s0, long first_step, long steps) {
-  return block_gain ? run_small_angle<true>(c, s0, first_step, steps)
-                    : run_small_angle<false>(c, s0, first_step, steps);
+__attribute__((target("avx2"))) LoopState run_small_angle_avx2(const StepConstants& c, const LoopState& s0,
+                                                               long first_step, long steps) {
+  return run_small_angle(c, s0, first_step, steps);
 }
 
 bool cpu_has_avx2() {
@@ -227,20 +227,22 @@ StepConstants step_constants(const HoverLqiWorkload& w) {
   c.hsq6 = h * h / 6.0;
   c.hsq2 = 0.5 * h * h;
   c.hcube12 = h * h * h / 12.0;
-  c.hover = P.hover_thrust_N();
   c.mass = P.mass_kg;
   c.grav = P.gravity_m_s2;
-  c.jr_omega = P.rotor_inertia_kg_m2 * P.gyro_rotor_speed_rad_s;
-  c.dzy = P.Izz_kg_m2 - P.Iyy_kg_m2;
-  c.dxz = P.Ixx_kg_m2 - P.Izz_kg_m2;
-  c.dyx = P.Iyy_kg_m2 - P.Ixx_kg_m2;
-  c.inv_ixx = 1.0 / P.Ixx_kg_m2;
-  c.inv_iyy = 1.0 / P.Iyy_kg_m2;
-  c.inv_izz = 1.0 / P.Izz_kg_m2;
   sincos_fast(0.1 * c.hh, c.sh, c.ch);
   sincos_fast(0.1 * h, c.sf, c.cf);
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < kLoopStateSize; ++j) c.K[i][j] = w.K(i, j);
+  const double jr_omega = P.rotor_inertia_kg_m2 * P.gyro_rotor_speed_rad_s;
+  const double ix = 1.0 / P.Ixx_kg_m2, iy = 1.0 / P.Iyy_kg_m2, iz = 1.0 / P.Izz_kg_m2;
+  c.inv_inertia = v4d{ix, iy, iz, 0.0};
+  c.gyro_d = v4d{(P.Izz_kg_m2 - P.Iyy_kg_m2) * ix, (P.Ixx_kg_m2 - P.Izz_kg_m2) * iy,
+                 (P.Iyy_kg_m2 - P.Ixx_kg_m2) * iz, 0.0};
+  c.gyro_e = v4d{jr_omega * ix, -jr_omega * iy, 0.0, 0.0};
+  c.ubar = v4d{0.0, 0.0, 0.0, P.hover_thrust_N()};
+  constexpr int kColumn[16] = {kX, kY, kZ, kVx, kVy, kVz, kPhi, kTheta, kPsi, kP, kQ, kR, kXiX, kXiY, kXiZ, kXiPsi};
+  for (int j = 0; j < 16; ++j) {
+    const int col = kColumn[j];
+    c.Kcol[j] = v4d{w.K(kU2, col), w.K(kU3, col), w.K(kU4, col), w.K(kU1, col)};
+  }
   return c;
 }
 
@@ -249,14 +251,14 @@ StepConstants step_constants(const HoverLqiWorkload& w) {
 LoopState HoverLqiSimulator::run(const LoopState& s0, long first_step, long steps) const {
   if (!uses_restructured_step()) return run_stagewise(s0, first_step, steps);
 #ifdef QUADLAB_SIM_AVX2_PATH
-  if (cpu_has_avx2()) return run_small_angle_avx2(step_constants(workload_), block_gain_, s0, first_step, steps);
+  if (cpu_has_avx2()) return run_small_angle_avx2(step_constants(workload_), s0, first_step, steps);
 #endif
-  return run_small_angle_baseline(step_constants(workload_), block_gain_, s0, first_step, steps);
+  return run_small_angle_baseline(step_constants(workload_), s0, first_step, steps);
 }
 
 LoopState HoverLqiSimulator::run_baseline_isa(const LoopState& s0, long first_step, long steps) const {
   if (!uses_restructured_step()) return run_stagewise(s0, first_step, steps);
-  return run_small_angle_baseline(step_constants(workload_), block_gain_, s0, first_step, steps);
+  return run_small_angle_baseline(step_constants(workload_), s0, first_step, steps);
 }
 
 const char* HoverLqiSimulator::isa() {

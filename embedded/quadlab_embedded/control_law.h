@@ -20,8 +20,10 @@
 // The cost is kept low for the 8-bit AVR without changing the result beyond float rounding:
 // base_i + Kr_i·r is computed once per schedule segment in reset(), the law runs in timer ticks
 // (gains scaled once by the power of two ticks_per_us: exact), the accelerometer angle needs one
-// square root and one division (fast_math.h) and comes out already weighted by 1 − α, the gyro
-// scale 1/131 is folded into the gains, and nothing is converted for the log inside the step.
+// square root, one division and a table arctangent in fixed point (mpu6050.h, fast_math.h) and
+// is weighted by 1 − α with one multiplication, the gyro scale 1/131 is folded into the gains,
+// and nothing is converted for the log inside the step. Integer work is written so that avr-gcc
+// needs no bit-by-bit shift loops (floor_ticks).
 #ifndef QUADLAB_EMBEDDED_CONTROL_LAW_H
 #define QUADLAB_EMBEDDED_CONTROL_LAW_H
 
@@ -105,7 +107,7 @@ class RigController {
     max_ticks_int_ = static_cast<uint16_t>(max_rounded_);
     min_rounded_bits_ = static_cast<int32_t>(float_bits(min_rounded_));
     max_rounded_bits_ = static_cast<int32_t>(float_bits(max_rounded_));
-    atan_ = atan_coefficients(filter_.one_minus_alpha());
+    accel_weight_ = filter_.one_minus_alpha() * (1.0f / static_cast<float>(kQ18PerDeg));  // exact
     // base_i + Kr_i·r for every segment, once (in ticks, + 0.5 for the rounding below).
     for (uint8_t k = 0; k < params->schedule.count; ++k) {
       const float r = params->schedule.segments[k].value_deg;
@@ -125,7 +127,10 @@ class RigController {
     // The gyro scale 1/131 is folded into the filter's and the law's rate gains (reset()), so the
     // raw count is used directly; the rate in °/s is computed for the log only (rate_deg_s()).
     const float gyro = static_cast<float>(s.gyro[1]);
-    const float angle = filter_.update_scaled(gyro, mpu6050::accel_pitch_scaled(s, atan_));
+    // The accelerometer angle comes in 2^-18° units (fixed point, mpu6050.h) and is weighted by
+    // 1 − α with the unit folded in: one conversion and one multiplication.
+    const float weighted_accel = static_cast<float>(mpu6050::accel_pitch_q18(s)) * accel_weight_;
+    const float angle = filter_.update_scaled(gyro, weighted_accel);
     bool changed = false;
     const float r = schedule_.at_step(step_, &changed);
     if (changed) {
@@ -207,7 +212,7 @@ class RigController {
   ComplementaryFilter filter_;
   ScheduleCursor schedule_;
   uint32_t step_ = 0;
-  AtanCoefficients atan_ = {{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, 0.0f, 0.0f};  // × (1 − α)
+  float accel_weight_ = 0.0f;  // (1 − α) per 2^-18° of accelerometer angle
   float segment_offsets_[kMaxScheduleSegments][2] = {};
   float scale_ = 2.0f;  // ticks per µs
   float offset_ticks_[2] = {0.0f, 0.0f};

@@ -19,11 +19,20 @@
 //      error of atan2_deg is ≤ 2e-5° (test: src/embedded_host/fast_math_test.cc, dense grid
 //      against the double std::atan2).
 // The coefficients are those of atan in radians multiplied by 180/π, so the result is in degrees
-// with no extra multiplication; all of them can carry one more scale factor (the control step
-// uses the complementary filter's weight 1 − α).
+// with no extra multiplication; all of them can carry one more scale factor.
+//
+// The control step's accelerometer angle (mpu6050.h) uses a cheaper second arctangent for a
+// ratio 0 ≤ z ≤ 1, in fixed point: z is taken from its float bit pattern as ⌊z·2^26⌋ (no float
+// operation), and atan(z) is interpolated linearly in a table of 1025 intervals held in flash
+// (atan_table.h, embedded/tools/make_atan_table.py) in units of 2^-18 degree, with one 16×16-bit
+// integer multiplication. Error ≤ 9.1e-6° (interpolation 4.44e-6°, node rounding 1.91e-6°, step
+// rounding 1.91e-6°, truncation of z 0.85e-6°; test: src/firmware/atan_table_test.cc). On the
+// ATmega328P it replaces the sector reduction and the polynomial (≈ 1,100–1,250 cycles: five
+// float multiplications and up to five additions) by ≈ 150 cycles of integer work.
 #ifndef QUADLAB_EMBEDDED_FAST_MATH_H
 #define QUADLAB_EMBEDDED_FAST_MATH_H
 
+#include "atan_table.h"
 #include "portability.h"
 
 namespace quadlab {
@@ -117,6 +126,41 @@ inline float atan2_scaled(float y, float x, const AtanCoefficients& k) {
 inline float atan2_deg(float y, float x) {
   const AtanCoefficients k = atan_coefficients(1.0f);  // folded at compile time
   return atan2_scaled(y, x, k);
+}
+
+/// Units of the fixed-point angles below per degree (2^18).
+const int32_t kQ18PerDeg = 262144;
+/// 90° in those units.
+const int32_t kQ18Per90Deg = 23592960;
+
+/// ⌊z·2^26⌋ for a float 0 ≤ z ≤ 1 + 2^-10 (0 for z < 2^-26; z = 1 gives 2^26), from the bit
+/// pattern alone: z = m·2^(e−150) with the biased exponent e and the 24-bit significand m, so
+/// z·2^26 = m·2^(e−124). Byte moves and one short shift on the AVR, no float operation.
+inline uint32_t unit_to_q26(float z) {
+  const uint32_t bits = float_bits(z);
+  const uint8_t e = static_cast<uint8_t>(static_cast<uint16_t>(bits >> 16) >> 7);  // sign dropped
+  const uint32_t m = (bits & 0x7FFFFFu) | 0x800000u;
+  if (e >= 124) return m << (e - 124);  // z ≥ 1/8: at most 3 places (z ≤ 1 + 2^-10 < 2)
+  const uint8_t s = static_cast<uint8_t>(124 - e);
+  return s < 24 ? m >> s : 0u;
+}
+
+/// Node i of kAtanTable: atan(i/1024) [2^-18 °].
+inline uint32_t atan_table_node(uint16_t i) {
+  const uint8_t* p = kAtanTable + 3u * i;
+  return static_cast<uint32_t>(flash_byte(p)) | (static_cast<uint32_t>(flash_byte(p + 1)) << 8) |
+         (static_cast<uint32_t>(flash_byte(p + 2)) << 16);
+}
+
+/// atan(zq/2^26) in units of 2^-18 degree (kQ18PerDeg) for 0 ≤ zq ≤ 2^26 + 2^16: linear
+/// interpolation between the two table nodes around it, the step rounded to nearest. Exact
+/// integer arithmetic (the same result on every target); error ≤ 8.3e-6° against atan.
+inline int32_t atan_q18(uint32_t zq) {
+  const uint16_t i = static_cast<uint16_t>(zq >> 16);  // interval, 0 … 1024
+  const uint16_t f = static_cast<uint16_t>(zq);        // position inside it [2^-16]
+  const uint32_t t0 = atan_table_node(i);
+  const uint16_t d = static_cast<uint16_t>(atan_table_node(static_cast<uint16_t>(i + 1)) - t0);
+  return static_cast<int32_t>(t0 + ((static_cast<uint32_t>(d) * static_cast<uint32_t>(f) + 0x8000u) >> 16));
 }
 
 }  // namespace embedded

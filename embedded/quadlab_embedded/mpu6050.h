@@ -46,33 +46,33 @@ inline float gyro_deg_s(int16_t raw) { return static_cast<float>(raw) * (1.0f / 
 /// Angular rate [rad/s] from a raw gyro count.
 inline float gyro_rad_s(int16_t raw) { return gyro_deg_s(raw) * (kPi / 180.0f); }
 
-/// The same angle times the scale of `k` (atan_coefficients): the control step uses 1 − α.
-/// y = −a_x and x = √(a_y² + a_z²) ≥ 0, so atan2(y, x) = ±atan(min/max) folded once (x never
-/// negative). The octant swap and the sector (fast_math.h) are chosen in exact integer arithmetic
-/// on the squares y² and a_y² + a_z² before any float work.
-inline float accel_pitch_scaled(const RawSample& s, const AtanCoefficients& k) {
+/// Pitch angle from gravity atan(−a_x/√(a_y² + a_z²)) in units of 2^-18 degree (kQ18PerDeg),
+/// from the raw counts (the ratio does not depend on the accelerometer scale). The squares are
+/// exact in 32-bit integers; a_x² > a_y² + a_z² (|θ| > 45°) swaps the ratio so that it is ≤ 1
+/// (θ = 90° − atan of the inverse); then one float square root, one float division and the
+/// table arctangent (fast_math.h). a_x = 0 gives 0 exactly (also for a reading of all zeros).
+/// Error ≤ 1.4e-5° against the exact angle of the counts: 9.1e-6° from the table and the fixed
+/// point, 4.3e-6° from the float ratio (√ of a rounded 31-bit integer, the √ and the division
+/// each rounded once: relative 1.5e-7, times z/(1 + z²) ≤ 1/2 rad).
+inline int32_t accel_pitch_q18(const RawSample& s) {
   const int16_t ax = s.accel[0];
   const uint32_t y2 = static_cast<uint32_t>(static_cast<int32_t>(ax) * ax);
+  if (y2 == 0) return 0;
   const uint32_t x2 = static_cast<uint32_t>(static_cast<int32_t>(s.accel[1]) * s.accel[1]) +
                       static_cast<uint32_t>(static_cast<int32_t>(s.accel[2]) * s.accel[2]);
-  const bool swapped = y2 > x2;  // |θ| > 45°
-  const uint32_t p = swapped ? x2 : y2;
-  const uint32_t q = swapped ? y2 : x2;
-  if (q == 0) return 0.0f;  // no reading at all
   const float abs_y = static_cast<float>(ax < 0 ? -static_cast<int32_t>(ax) : static_cast<int32_t>(ax));
   const float x = sqrt_f(static_cast<float>(x2));
-  float r = swapped ? atan_folded(x, abs_y, atan_sector(p, q), k)
-                    : atan_folded(abs_y, x, atan_sector(p, q), k);
-  if (swapped) r = k.q90 - r;
-  return ax > 0 ? -r : r;  // the sign of y = −a_x
+  // Rounding is monotonic and √ correctly rounded, so the float ratio is ≤ 1 as the exact one.
+  const bool swapped = y2 > x2;
+  int32_t t = atan_q18(unit_to_q26(swapped ? x / abs_y : abs_y / x));
+  if (swapped) t = kQ18Per90Deg - t;
+  return ax > 0 ? -t : t;  // the sign of y = −a_x
 }
 
-/// Pitch angle from gravity [°]: atan(−a_x/√(a_y² + a_z²)). The ratio does not depend on the
-/// accelerometer scale, so it is computed from the raw counts: squares exactly in 32-bit
-/// integers, one square root, one fast arctangent (error ≤ 2e-5°, fast_math.h).
+/// Pitch angle from gravity [°]: accel_pitch_q18 as a float (error ≤ 1.4e-5° plus the float
+/// rounding of the result, ≤ 3.8e-6° below 90°).
 inline float accel_pitch_deg(const RawSample& s) {
-  const AtanCoefficients k = atan_coefficients(1.0f);
-  return accel_pitch_scaled(s, k);
+  return static_cast<float>(accel_pitch_q18(s)) * (1.0f / static_cast<float>(kQ18PerDeg));
 }
 
 }  // namespace mpu6050

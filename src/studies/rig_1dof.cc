@@ -283,8 +283,18 @@ RigDesigns design_rig(const Rig1DofStudy& s) {
   P.arm_length_m = s.arm_length_m;
   P.motor4 = {c4.fit.slope, c4.fit.intercept};
   P.motor2 = {c2.fit.slope, c2.fit.intercept};
-  const auto pub = models::rig_linear_model(P, models::Rig1DofVariant::kAsPublished);
-  const auto physdeg = models::rig_linear_model(P, models::Rig1DofVariant::kPhysicalDegrees);
+  // The model from the fitted lines (a slope that is not positive makes it unusable): the error
+  // points at the thrust data it came from.
+  const auto model = [&](models::Rig1DofVariant v) {
+    try {
+      return models::rig_linear_model(P, v);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: motors: the thrust lines fitted to {} and {} give no usable model: {}",
+                                   s.motor4.where, s.motor4.file, s.motor2.file, e.what()));
+    }
+  };
+  const auto pub = model(models::Rig1DofVariant::kAsPublished);
+  const auto physdeg = model(models::Rig1DofVariant::kPhysicalDegrees);
   const design::SpecsResult spec = design::poles_from_specs(s.settling_time_s, s.overshoot_percent);
   const design::PlaceResult placed = design::place(pub.A(), pub.B(), spec.poles);
   const design::PlaceResult placed_phys = design::place(physdeg.A(), physdeg.B(), spec.poles);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <Eigen/Eigenvalues>
+
 #include "quadlab/core/error.h"
 #include "quadlab/io/table.h"
 #include "quadlab/studies/rig_1dof.h"
@@ -71,13 +73,44 @@ Eigen::Matrix2d matrix2(const io::ConfigNode& n, const std::string& key) {
   return n.matrix(key, 2, 2);
 }
 
-Matrix weight(const io::ConfigNode& n, const std::string& key, Eigen::Index size) {
+// A weight matrix of the comparison designs: a list of `size` diagonal entries or a size×size
+// matrix. Checked here, at its position in the study file, before anything runs: symmetric, and
+// positive semi-definite (`definite` false: a state weight Q) or positive definite (`definite`
+// true: an input weight R). Tolerances relative to the largest |entry| (1e-12: a symmetric
+// matrix written with the same decimals on both sides passes, a typo does not).
+Matrix weight(const io::ConfigNode& n, const std::string& key, Eigen::Index size, bool definite) {
   const io::ConfigNode w = n.at(key);
-  Matrix M;
+  const char* kind = definite ? "positive definite" : "positive semi-definite";
+  const char* expected = definite ? "positive" : "zero or positive";
   if (w.is_sequence() && w.size() > 0 && !w[0].is_sequence()) {
-    M = w.as_vector(static_cast<std::size_t>(size)).asDiagonal();  // a diagonal
-  } else {
-    M = w.as_matrix(size, size);
+    const Vector d = w.as_vector(static_cast<std::size_t>(size));  // a diagonal
+    for (Eigen::Index i = 0; i < d.size(); ++i) {
+      if (!std::isfinite(d(i)) || (definite ? !(d(i) > 0.0) : !(d(i) >= 0.0))) {
+        w[static_cast<std::size_t>(i)].fail(fmt::format(
+            "must be {} ({} must be {}: its diagonal entries are the weights), got {}", expected, key,
+            kind, w[static_cast<std::size_t>(i)].as_string()));
+      }
+    }
+    return d.asDiagonal();
+  }
+  const Matrix M = w.as_matrix(size, size);
+  if (!M.allFinite()) w.fail(fmt::format("must have finite entries (a {}×{} {} matrix)", size, size, kind));
+  const double scale = std::max(1e-300, M.cwiseAbs().maxCoeff());
+  for (Eigen::Index i = 0; i < size; ++i) {
+    for (Eigen::Index j = i + 1; j < size; ++j) {
+      if (std::abs(M(i, j) - M(j, i)) > 1e-12 * scale) {
+        w.fail(fmt::format("must be symmetric, but {0}[{1}][{2}] = {3} and {0}[{2}][{1}] = {4}; expected a "
+                           "symmetric {5}×{5} {6} matrix or a list of {5} diagonal entries",
+                           key, i, j, M(i, j), M(j, i), size, kind));
+      }
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(0.5 * (M + M.transpose()));
+  const double lmin = eig.eigenvalues().minCoeff();
+  if (definite ? !(lmin > 1e-12 * scale) : !(lmin >= -1e-12 * scale)) {
+    w.fail(fmt::format("must be {}, but its smallest eigenvalue is {:.6g}; expected a symmetric {}×{} matrix "
+                       "with {} eigenvalues",
+                       kind, lmin, size, size, expected));
   }
   return M;
 }
@@ -243,12 +276,12 @@ Rig1DofStudy load_rig_1dof(const io::ConfigNode& root) {
   {
     const io::ConfigNode lqr = cmp.at("lqr");
     lqr.check_keys({"Q", "R"});
-    s.lqr_Q = weight(lqr, "Q", 2);
-    s.lqr_R = weight(lqr, "R", 2);
+    s.lqr_Q = weight(lqr, "Q", 2, false);
+    s.lqr_R = weight(lqr, "R", 2, true);
     const io::ConfigNode lqi = cmp.at("lqi");
     lqi.check_keys({"Q", "R"});
-    s.lqi_Q = weight(lqi, "Q", 3);
-    s.lqi_R = weight(lqi, "R", 2);
+    s.lqi_Q = weight(lqi, "Q", 3, false);
+    s.lqi_R = weight(lqi, "R", 2, true);
     if (const auto srch = cmp.find("lqi_search")) {
       srch->check_keys({"angle_max_deg", "rate_max_deg_s", "integral_max_deg_s"});
       auto list = [&](const char* key, std::vector<double>& out, const char* unit) {

@@ -115,14 +115,35 @@ study("rig_bad_yaml_syntax.yaml", RIG, [("methods: [tustin, zoh]", "methods: [tu
       "rig_bad_yaml_syntax.yaml:36:11: invalid YAML: end of sequence flow not found")
 study("rig_unknown_study_name.yaml", RIG, [("study: rig-1dof", "study: rig-1dog")],
       "rig_unknown_study_name.yaml:3:8: study must be one of rig-1dof, hover-6dof, got 'rig-1dog'; did you mean 'rig-1dof'?")
+# weights: checked by the loader at their position, before anything runs
 study("rig_lqr_Q_asymmetric.yaml", RIG, [("Q: [0.25, 0.0004]       #", "Q: [[0.25, 1], [0, 0.0004]] #")],
-      "symmetric", run_only=True)
+      "rig_lqr_Q_asymmetric.yaml:93:8: comparison.lqr.Q must be symmetric, but Q[0][1] = 1 and Q[1][0] = 0; "
+      "expected a symmetric 2×2 positive semi-definite matrix or a list of 2 diagonal entries")
 study("rig_lqr_R_indefinite.yaml", RIG, [("R: [0.0001, 0.0001]     #", "R: [0.0001, -0.0001]    #")],
-      "positive definite", run_only=True)
+      "rig_lqr_R_indefinite.yaml:94:17: comparison.lqr.R[1] must be positive (R must be positive definite: "
+      "its diagonal entries are the weights), got -0.0001")
+study("rig_lqr_Q_indefinite_matrix.yaml", RIG, [("Q: [0.25, 0.0004]       #", "Q: [[0.25, 1], [1, 0.0004]] #")],
+      "rig_lqr_Q_indefinite_matrix.yaml:93:8: comparison.lqr.Q must be positive semi-definite, but its smallest "
+      "eigenvalue is -0.882557; expected a symmetric 2×2 matrix with zero or positive eigenvalues")
+study("rig_lqr_Q_negative_diagonal.yaml", RIG, [("Q: [0.25, 0.0004]       #", "Q: [-0.25, 0.0004]      #")],
+      "rig_lqr_Q_negative_diagonal.yaml:93:9: comparison.lqr.Q[0] must be zero or positive (Q must be positive "
+      "semi-definite: its diagonal entries are the weights), got -0.25")
+study("rig_lqi_R_singular.yaml", RIG, [("    R: [0.0001, 0.0001]\n", "    R: [[0.0001, 0.0001], [0.0001, 0.0001]]\n")],
+      "rig_lqi_R_singular.yaml:97:8: comparison.lqi.R must be positive definite, but its smallest eigenvalue is 0; "
+      "expected a symmetric 2×2 matrix with positive eigenvalues")
+study("rig_lqi_Q_wrong_size_matrix.yaml", RIG, [("Q: [0.04, 0.0004, 0.25] #", "Q: [[0.04, 0], [0, 0.0004]] #")],
+      "rig_lqi_Q_wrong_size_matrix.yaml:96:8: comparison.lqi.Q must have 3 rows, got 2")
+# the validation log through the run's reader, also by `quadlab check`
 study("rig_log_time_backwards.yaml", RIG + "validation:\n  log: ../tables/time_backwards.tsv\n  format: firmware\n",
-      [], "time_backwards.tsv", run_only=True)
+      [], ["rig_log_time_backwards.yaml:112:8: validation.log: ",
+           "tables/time_backwards.tsv:4: time (column 1) goes backwards: 0.02 after 0.03 at line 3"])
+study("rig_log_missing_column.yaml", RIG + "validation:\n  log: ../../../examples/rig-1dof/synthetic_log.tsv\n"
+      "  format: firmware\n  columns: {angle: 9}\n",
+      [], ["rig_log_missing_column.yaml:112:8: validation.log: ",
+           "synthetic_log.tsv: no column 9 (the file has no header; columns are numbered 1 to 6)"])
 study("rig_missing_log_file.yaml", RIG + "validation:\n  log: no_such_log.tsv\n  format: firmware\n",
-      [], ["rig_missing_log_file.yaml:112:8: validation.log: cannot open '", "no_such_log.tsv'"])
+      [], ["rig_missing_log_file.yaml:112:8: validation.log: ",
+           "no_such_log.tsv: cannot open file for reading: No such file or directory"])
 raw_study("no_study_key.yaml", "title: a file without its study key\nrig: {arm_length_m: 0.21}\n",
           "the study file needs a top-level 'study:' key (one of rig-1dof, hover-6dof)")
 raw_study("empty_study.yaml", "", "the study file needs a top-level 'study:' key")

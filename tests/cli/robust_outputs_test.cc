@@ -4,8 +4,13 @@
 //  * a failing run (bad file, or a failure only found while the study runs) leaves the previous
 //    run's outputs exactly as they were and says so;
 //  * an output that would overwrite an input (the study file, a data file) is refused, exit 2;
-//  * `quadlab check` validates without running.
+//  * `quadlab check` validates without running: the study file, every data file through the
+//    run's readers, and the designs with their design-time guard rails;
+//  * the numerical guard rails (issue 9) appear in results.json `warnings` and in report.html.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include <chrono>
 #include <cstdio>
@@ -211,6 +216,137 @@ TEST(CliRobust, CheckValidatesWithoutRunning) {
   ASSERT_EQ(h.exit_code, 0) << h.err;
   EXPECT_EQ(h.json()["study"], "hover-6dof");
   EXPECT_TRUE(h.json()["seeds"].empty());
+}
+
+// The warnings of `j` (results.json or `check` output) with this code and design.
+std::vector<nlohmann::json> warnings_of(const nlohmann::json& j, const std::string& code, const std::string& design) {
+  std::vector<nlohmann::json> w;
+  for (const auto& x : j.at("warnings")) {
+    if (x.at("code") == code && x.at("design") == design) w.push_back(x);
+  }
+  return w;
+}
+
+TEST(CliRobust, GuardRailWarningsAreInResultsAndReport) {
+  const RigStudy s;
+  const fs::path out = fs::path(temp_dir()) / "out";
+  const auto r = s.run(out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto R = nlohmann::json::parse(read_file(out / "results.json"));
+  ASSERT_TRUE(R.contains("warnings"));
+  ASSERT_GE(R["guard_rails_checked"].size(), 20u);
+  for (const auto& w : R["warnings"]) {
+    for (const char* k : {"code", "message", "value", "threshold", "design", "scenario"}) EXPECT_TRUE(w.contains(k)) << w;
+  }
+  // The bundled discretization table maps the thesis's closed loop with Tustin at Ts = 0.1 s: its
+  // fastest pole |p| = ωn (complex pair, |p| = ωn exactly) is at ωn·Ts/π of Nyquist, above 0.25.
+  const auto tustin = warnings_of(R, "tustin_near_nyquist", "pole_placement_thesis");
+  ASSERT_EQ(tustin.size(), 1u) << R["warnings"].dump(1);
+  EXPECT_EQ(tustin[0]["scenario"], "discretization tustin Ts = 0.1 s");
+  EXPECT_NEAR(tustin[0]["value"].get<double>(), R["design"]["wn"].get<double>() * 0.1 / M_PI, 1e-12);
+  EXPECT_EQ(tustin[0]["threshold"], 0.25);
+  // The poles placed on the physical plant meet the specs on the linear sampled loop but saturate
+  // the signals on the rig in the 25° comparison step: the linear claim does not hold there.
+  const auto sat = warnings_of(R, "saturation_in_linear_spec", "pole_placement_physical");
+  ASSERT_EQ(sat.size(), 1u) << R["warnings"].dump(1);
+  EXPECT_EQ(sat[0]["scenario"], "comparison 25° step");
+  for (const auto& row : R["comparison"]) {
+    if (row["name"] != "pole_placement_physical") continue;
+    EXPECT_TRUE(row["meets_specs_linear"].get<bool>());
+    EXPECT_GT(row["saturated_fraction"].get<double>(), 0.0);
+    EXPECT_EQ(sat[0]["value"], row["saturated_fraction"]);
+  }
+  // No warning for a comparison row that does not claim the specs, whatever it saturates.
+  for (const auto& row : R["comparison"]) {
+    if (!row["meets_specs_linear"].get<bool>()) {
+      EXPECT_TRUE(warnings_of(R, "saturation_in_linear_spec", row["name"].get<std::string>()).empty()) << row["name"];
+    }
+  }
+  // The report shows them in its Warnings section.
+  const std::string html = read_file(out / "report.html");
+  EXPECT_NE(html.find("Warnings (numerical guard rails)"), std::string::npos);
+  EXPECT_NE(html.find("tustin_near_nyquist"), std::string::npos);
+  EXPECT_NE(html.find("saturation_in_linear_spec"), std::string::npos);
+  EXPECT_EQ(html.find("Warnings: none"), std::string::npos);
+  // `check` computes the designs without simulating: its warnings are the run's design-time ones.
+  const auto c = run_cli("check '" + s.study.string() + "'");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto C = c.json();
+  ASSERT_FALSE(C["warnings"].empty());
+  for (const auto& w : C["warnings"]) {
+    EXPECT_TRUE(w["scenario"].is_null()) << w;
+    EXPECT_NE(std::find(R["warnings"].begin(), R["warnings"].end(), w), R["warnings"].end()) << w;
+  }
+}
+
+TEST(CliRobust, SlowControllerSampleTimeIsAWarning) {
+  // 50 ms instead of the firmware's 10 ms: sampling at 2π/0.05 s is 7.8 times the designed poles'
+  // ωn = 16.1 rad/s (below 20).
+  const RigStudy s(Edits{{"sample_time_s: 0.01       # the firmware's 10 ms loop", "sample_time_s: 0.05"}});
+  const auto c = run_cli("check '" + s.study.string() + "'");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto slow = warnings_of(c.json(), "sample_time_too_slow", "pole_placement_thesis");
+  ASSERT_EQ(slow.size(), 1u) << c.out;
+  EXPECT_EQ(slow[0]["threshold"], 20.0);
+  EXPECT_GT(slow[0]["value"].get<double>(), 7.0);
+  EXPECT_LT(slow[0]["value"].get<double>(), 8.5);
+  // At the bundled 10 ms the same design passes (ratio 39).
+  const RigStudy fast;
+  EXPECT_TRUE(warnings_of(run_cli("check '" + fast.study.string() + "'").json(), "sample_time_too_slow",
+                          "pole_placement_thesis").empty());
+}
+
+TEST(CliRobust, CleanStudyReportsNoWarnings) {
+  // Faster controller (2 ms), no Tustin map at 0.1 s, a 2° step and wider signal limits: no rail
+  // is crossed. The checks still ran, and the report says "none".
+  const RigStudy s({{"sample_time_s: 0.01       # the firmware's 10 ms loop", "sample_time_s: 0.002"},
+                    {"sample_times_s: [0.005, 0.01, 0.1]", "sample_times_s: [0.005, 0.01]"},
+                    {"min_signal_us: 1200", "min_signal_us: 1000"},
+                    {"max_signal_us: 1400", "max_signal_us: 1600"},
+                    {"comparison:                 # every law", "comparison:\n  step_deg: 2 #"},
+                    {"  step_deg: 25\n  step_time_s: 3", "  step_time_s: 3"}});
+  const fs::path out = fs::path(temp_dir()) / "out";
+  const auto r = s.run(out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto R = nlohmann::json::parse(read_file(out / "results.json"));
+  EXPECT_TRUE(R["warnings"].empty()) << R["warnings"].dump(1);
+  EXPECT_GE(R["guard_rails_checked"].size(), 20u);
+  EXPECT_NE(read_file(out / "report.html").find("Warnings: none."), std::string::npos);
+}
+
+TEST(CliRobust, CheckReadsTheLogAndComputesTheDesigns) {
+  // The validation log goes through the run's reader and checks (a gap is found by `check`).
+  {
+    const RigStudy s;
+    std::string log;
+    for (int k = 0; k < 20; ++k) {
+      char line[64];
+      std::snprintf(line, sizeof line, "%.2f\t25\t1300\t1300\t0\t0\n", 0.01 * k + (k >= 10 ? 1.0 : 0.0));
+      log += line;
+    }
+    write_file(s.dir / "gap.tsv", log);
+    std::string y = read_file(s.study);
+    y += "validation:\n  log: gap.tsv\n  format: firmware\n";
+    write_file(s.study, y);
+    const auto c = run_cli("check '" + s.study.string() + "'");
+    EXPECT_EQ(c.exit_code, 2) << c.err;
+    EXPECT_NE(c.err.find("validation.log: "), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("gap.tsv:11: time column '1': gap of 1.01 s"), std::string::npos) << c.err;
+  }
+  // Thrust data whose fitted line is flat give no usable model: found by `check` (it fits and
+  // designs), at the motors' position, exit 2, before any simulation.
+  {
+    const RigStudy s;
+    std::string flat;
+    for (int u = 1200; u <= 1400; u += 10) flat += std::to_string(u) + ",500\n";
+    write_file(s.dir / "thrust_motor4.csv", "signal_us,thrust_mN\n" + flat);
+    const auto c = run_cli("check '" + s.study.string() + "'");
+    EXPECT_EQ(c.exit_code, 2) << c.err;
+    EXPECT_NE(c.err.find("study.yaml:14:"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("give no usable model: motor4 slope must be a positive finite number, got 0"),
+              std::string::npos)
+        << c.err;
+  }
 }
 
 }  // namespace

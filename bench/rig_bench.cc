@@ -12,42 +12,49 @@ namespace {
 
 using namespace quadlab;
 
-models::Rig1DofParameters thesis() {
-  models::Rig1DofParameters p;
-  p.inertia_kg_m2 = 0.01368508;
-  p.arm_length_m = 0.21;
-  p.motor4 = {4.026559090909073e-3, -4.7910702272727};
-  p.motor2 = {4.673127272727251e-3, -5.511436363636337};
-  return p;
+// The firmware scenario both benchmarks run: the thesis rig (its two motor fits), every plant and
+// sensor effect on, the printed 1-DOF gains, the 25° schedule.
+struct FirmwareScenario {
+  models::Rig1DofParameters rig;
+  models::RigPlantOptions plant;  // affine thrust, motor lag, friction: all on by default
+  models::Mpu6050Options imu;     // noise, quantization, complementary filter on
+  sim::RigLoopOptions loop;
+  Eigen::Matrix2d K;
+  sim::RigReference reference = sim::firmware_schedule(25.0);
+
+  FirmwareScenario() {
+    rig.inertia_kg_m2 = 0.01368508;
+    rig.arm_length_m = 0.21;
+    rig.motor4 = {4.026559090909073e-3, -4.7910702272727};
+    rig.motor2 = {4.673127272727251e-3, -5.511436363636337};
+    imu.gyro_bias_deg_s = 0.5;
+    loop.duration_s = 60.0;
+    loop.plant_step_s = 1e-3;
+    loop.control_period_s = 1e-2;
+    loop.saturation = true;
+    loop.pwm_quantization = true;
+    loop.computation_delay = true;
+    K << 1.796473, 0.183891, -2.084943, -0.213420;
+  }
+  sim::StateFeedbackLaw law() const { return sim::StateFeedbackLaw(K, K.col(0), 1300.0); }
+};
+
+// Real-time factor (simulated seconds per wall-clock second) and plant steps per second.
+void set_rate_counters(benchmark::State& state, const FirmwareScenario& sc) {
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["realtime_factor"] = benchmark::Counter(sc.loop.duration_s * runs, benchmark::Counter::kIsRate);
+  state.counters["plant_steps_per_s"] =
+      benchmark::Counter(sc.loop.duration_s / sc.loop.plant_step_s * runs, benchmark::Counter::kIsRate);
 }
 
 void BM_RigFirmwareSchedule60s(benchmark::State& state) {
-  const auto p = thesis();
-  models::RigPlantOptions plant;  // affine thrust, motor lag, friction: all on by default
-  models::Mpu6050Options imu;     // noise, quantization, complementary filter on
-  imu.gyro_bias_deg_s = 0.5;
-  sim::RigLoopOptions loop;
-  loop.duration_s = 60.0;
-  loop.plant_step_s = 1e-3;
-  loop.control_period_s = 1e-2;
-  loop.saturation = true;
-  loop.pwm_quantization = true;
-  loop.computation_delay = true;
-  Eigen::Matrix2d K;
-  K << 1.796473, 0.183891, -2.084943, -0.213420;
-  sim::StateFeedbackLaw law(K, K.col(0), 1300.0);
-  const auto ref = sim::firmware_schedule(25.0);
-  double last = 0.0;
+  const FirmwareScenario sc;
+  auto law = sc.law();
   for (auto _ : state) {
-    const auto tr = sim::simulate_rig(p, plant, imu, law, ref, loop);
-    last = tr.angle_deg(tr.angle_deg.size() - 1);
-    benchmark::DoNotOptimize(last);
+    const auto tr = sim::simulate_rig(sc.rig, sc.plant, sc.imu, law, sc.reference, sc.loop);
+    benchmark::DoNotOptimize(tr.angle_deg(tr.angle_deg.size() - 1));
   }
-  // Real-time factor: simulated seconds per second of wall-clock time.
-  state.counters["realtime_factor"] =
-      benchmark::Counter(60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["plant_steps_per_s"] =
-      benchmark::Counter(60000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  set_rate_counters(state, sc);
 }
 BENCHMARK(BM_RigFirmwareSchedule60s)->Unit(benchmark::kMillisecond);
 
@@ -56,31 +63,15 @@ BENCHMARK(BM_RigFirmwareSchedule60s)->Unit(benchmark::kMillisecond);
 // glibc gives the heap top back to the kernel and the next run faults the pages in again, which on
 // this VM (TLB shoot-downs) cost about as much as the simulation itself.
 void BM_RigFirmwareSchedule60sReusedTrace(benchmark::State& state) {
-  const auto p = thesis();
-  models::RigPlantOptions plant;
-  models::Mpu6050Options imu;
-  imu.gyro_bias_deg_s = 0.5;
-  sim::RigLoopOptions loop;
-  loop.duration_s = 60.0;
-  loop.plant_step_s = 1e-3;
-  loop.control_period_s = 1e-2;
-  loop.saturation = true;
-  loop.pwm_quantization = true;
-  loop.computation_delay = true;
-  Eigen::Matrix2d K;
-  K << 1.796473, 0.183891, -2.084943, -0.213420;
-  sim::StateFeedbackLaw law(K, K.col(0), 1300.0);
-  const auto ref = sim::firmware_schedule(25.0);
+  const FirmwareScenario sc;
+  auto law = sc.law();
   sim::RigTrace tr;
   for (auto _ : state) {
-    sim::simulate_rig(p, plant, imu, law, ref, loop, tr);
+    sim::simulate_rig(sc.rig, sc.plant, sc.imu, law, sc.reference, sc.loop, tr);
     benchmark::DoNotOptimize(tr.angle_deg.data());
     benchmark::ClobberMemory();
   }
-  state.counters["realtime_factor"] =
-      benchmark::Counter(60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["plant_steps_per_s"] =
-      benchmark::Counter(60000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  set_rate_counters(state, sc);
 }
 BENCHMARK(BM_RigFirmwareSchedule60sReusedTrace)->Unit(benchmark::kMillisecond);
 

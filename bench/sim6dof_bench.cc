@@ -3,7 +3,9 @@
 // processed = RK4 steps (one control step each); for the batch, trajectory-steps (N trajectories ×
 // 20,000 steps per iteration).
 //   build/<dir>/bench/sim6dof_bench
-//   valgrind --tool=callgrind build/<dir>/bench/sim6dof_bench --benchmark_filter=Fast ...
+//   valgrind --tool=callgrind "--toggle-collect=quadlab::sim::HoverLqiSimulator::run(*"
+//     build/<dir>/bench/sim6dof_bench --benchmark_filter='Fast$' --benchmark_min_time=0.001
+// (one call of run() = 20,000 steps; divide the collected instructions by 20,000).
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -28,8 +30,20 @@ void BM_Sim6dofFast(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
   state.SetItemsProcessed(state.iterations() * workload().steps);
+  state.SetLabel(HoverLqiSimulator::isa());
 }
 BENCHMARK(BM_Sim6dofFast)->Unit(benchmark::kMillisecond);
+
+// The restructured step on the x86-64 baseline (SSE2) code path, what a CPU without AVX2 runs.
+void BM_Sim6dofFastBaselineIsa(benchmark::State& state) {
+  const HoverLqiSimulator sim(workload());
+  for (auto _ : state) {
+    LoopState s = sim.run_baseline_isa(LoopState::Zero(), 0, workload().steps);
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetItemsProcessed(state.iterations() * workload().steps);
+}
+BENCHMARK(BM_Sim6dofFastBaselineIsa)->Unit(benchmark::kMillisecond);
 
 // The general stage-by-stage path (HoverLqiSimulator::run_stagewise, the single engine's loop
 // before the restructured small-angle step): the baseline of BM_Sim6dofFast in the same run.

@@ -70,39 +70,42 @@ QUADLAB_ALWAYS_INLINE v4d lane(const v4d& v, int l) { return __builtin_shuffle(v
 
 // Per-run constants of the restructured step. The state is held in five 4-lane vectors
 //   X = [x y z 0], V = [vx vy vz 0], E = [φ θ ψ 0], W = [p q r 0], Xi = [ξx ξy ξz ξψ];
-// the input in the lane order [U2 U3 U4 U1] (the moments line up with p q r).
+// the input scaled and in the lane order M = [U2/Ixx U3/Iyy U4/Izz U1/m] (the moments line up with
+// p q r; the last lane is the thrust per mass).
 struct StepConstants {
-  double h, hh, h6, hsq6, hsq2, hcube12;  // h, h/2, h/6, h²/6, h²/2, h³/12
-  double mass, grav;
+  double h, hh, h6, h3, hsq6, hsq2, hqq, hcube12;  // h, h/2, h/6, h/3, h²/6, h²/2, h²/4, h³/12
+  double grav;
   double sh, ch, sf, cf;  // sin/cos of the helix phase advance over h/2 and h
-  v4d inv_inertia;        // [1/Ixx 1/Iyy 1/Izz 0]
-  v4d gyro_d, gyro_e;     // ω̇ = u/I − [q p p]·([r r q]·gyro_d + gyro_e), see rotational_rates
-  v4d ubar;               // [0 0 0 m g]
-  v4d Kcol[16];           // columns of K, rows as [U2 U3 U4 U1], for X, V, E, W (3 lanes) and Xi (4)
+  v4d gyro_d, gyro_e;     // Ẇ = M − [q p p]·([r r q]·gyro_d + gyro_e), see gyro
+  v4d mbar;               // M of ū = [m g 0 0 0] plus the reference's constant term K̃_vz·(−0.3)
+  v4d Kcol[16];           // −∂M/∂s: columns of K scaled like M, for X, V, E, W (3 lanes) and Xi (4)
 };
 
-// ω̇ of eq. 2.33 for rates w = [p q r 0] and scaled moments m = [U2/Ixx U3/Iyy U4/Izz 0]:
+// The rate-coupling part of eq. 2.33 for rates w = [p q r 0], so that Ẇ = M − gyro(w):
 //   ṗ = U2/Ixx − q (r (Izz − Iyy) + Jr Ω)/Ixx,  q̇ = U3/Iyy − p (r (Ixx − Izz) − Jr Ω)/Iyy,
 //   ṙ = U4/Izz − p (q (Iyy − Ixx))/Izz.
-QUADLAB_ALWAYS_INLINE v4d rotational_rates(const StepConstants& c, const v4d& m, const v4d& w) {
+QUADLAB_ALWAYS_INLINE v4d gyro(const StepConstants& c, const v4d& w) {
   const v4d a = __builtin_shuffle(w, v4i{1, 0, 0, 3});
   const v4d b = __builtin_shuffle(w, v4i{2, 2, 1, 3});
-  return m - a * (b * c.gyro_d + c.gyro_e);
+  return a * (b * c.gyro_d + c.gyro_e);
 }
 
 // One RK4 step of the small-angle loop at step index k, restructured (hover_lqi_loop.h):
-//   rotational stages j = 1..4 (held input):   W_1 = W,  W_j = W + c_j Ẇ_{j−1},  Ẇ_j = f_rot(W_j, u)
+//   rotational stages j = 1..4 (held input):   W_1 = W,  W_j = W + c_j Ẇ_{j−1},  Ẇ_j = M − gyro(W_j)
 //                                               E_1 = E,  E_j = E + c_j W_{j−1}
 //   accelerations a_j = f_acc(E_j, U1): the 12 sin/cos as [φ₁..φ₄], [θ₁..θ₄], [ψ₁..ψ₄]
 //   RK4 of ẋ = v, v̇ = a_j, ξ̇ = x − x_r(t_j) in closed form:
 //     x' = x + h v + h²/6 (a₁ + a₂ + a₃),  v' = v + h/6 (a₁ + 2a₂ + 2a₃ + a₄),
 //     ξ' = ξ + h x + h²/2 v + h³/12 (a₁ + a₂) − h/6 (x_r(t) + 4 x_r(t + h/2) + x_r(t + h)),
 // the last from the stage positions x, x + h/2 v, x + h/2 (v + h/2 a₁), x + h (v + h/2 a₂). The same
-// RK4 step as the plain reference's, re-associated (rounding differences only).
+// RK4 step as the plain reference's, re-associated so that the dependency chains that run from
+// one step's control to the next (through the rates, and through the angles, their sin/cos and the
+// accelerations) are short; rounding differences only.
 QUADLAB_ALWAYS_INLINE void small_angle_step(const StepConstants& c, v4d& X, v4d& V, v4d& E, v4d& W, v4d& Xi,
                                             long k) {
   const v4d zero = {};
-  // Reference at t, t + h/2, t + h (off the state's dependency chain).
+  const v4d* K = c.Kcol;
+  // Reference at t, t + h/2, t + h, and its part of the control (off the state's chains).
   const double t = static_cast<double>(k) * c.h;
   double s0r, c0r;
   sincos_fast(0.1 * t, s0r, c0r);
@@ -110,45 +113,46 @@ QUADLAB_ALWAYS_INLINE void small_angle_step(const StepConstants& c, v4d& X, v4d&
   const double yrh = c0r * c.ch - s0r * c.sh, yrf = c0r * c.cf - s0r * c.sf;
   const double zr0 = -0.3 * t, zrh = -0.3 * (t + c.hh), zrf = -0.3 * (t + c.h);
   const v4d ref_sum = {(s0r + xrf) + 4.0 * xrh, (c0r + yrf) + 4.0 * yrh, (zr0 + zrf) + 4.0 * zrh, 0.0};
+  const v4d mref = c.mbar + (((K[0] * s0r + K[1] * c0r) + K[2] * zr0) + (K[3] * (0.1 * c0r) + K[4] * (-0.1 * s0r)));
 
-  // Sampled control u = ū − K (s − s_ref), K column by column; the groups that arrive last in the
-  // step's dependency chain (V, X) are added last.
-  const v4d ex = X - v4d{s0r, c0r, zr0, 0.0};
-  const v4d ev = V - v4d{0.1 * c0r, -0.1 * s0r, -0.3, 0.0};
-  const v4d* K = c.Kcol;
-  const v4d k_xi = (K[12] * lane(Xi, 0) + K[13] * lane(Xi, 1)) + (K[14] * lane(Xi, 2) + K[15] * lane(Xi, 3));
-  const v4d k_e = (K[6] * lane(E, 0) + K[7] * lane(E, 1)) + K[8] * lane(E, 2);
-  const v4d k_w = (K[9] * lane(W, 0) + K[10] * lane(W, 1)) + K[11] * lane(W, 2);
-  const v4d k_x = (K[0] * lane(ex, 0) + K[1] * lane(ex, 1)) + K[2] * lane(ex, 2);
-  const v4d k_v = (K[3] * lane(ev, 0) + K[4] * lane(ev, 1)) + K[5] * lane(ev, 2);
-  const v4d u = c.ubar - (((k_xi + k_e) + k_w) + (k_x + k_v));  // [U2 U3 U4 U1]
+  // Sampled control M = M̄ − K̃ (s − s_ref), column by column; the groups that arrive last in the
+  // step's dependency chains (X, V, Xi) are summed last.
+  const v4d pe = (K[6] * lane(E, 0) + K[7] * lane(E, 1)) + K[8] * lane(E, 2);
+  const v4d pw = (K[9] * lane(W, 0) + K[10] * lane(W, 1)) + K[11] * lane(W, 2);
+  const v4d px = (K[0] * lane(X, 0) + K[1] * lane(X, 1)) + K[2] * lane(X, 2);
+  const v4d pv = (K[3] * lane(V, 0) + K[4] * lane(V, 1)) + K[5] * lane(V, 2);
+  const v4d pxi = (K[12] * lane(Xi, 0) + K[13] * lane(Xi, 1)) + (K[14] * lane(Xi, 2) + K[15] * lane(Xi, 3));
+  const v4d m = ((mref - (pe + pw)) - pxi) - (px + pv);
+  const v4d mr = __builtin_shuffle(m, zero, v4i{0, 1, 2, 7});  // [U2/Ixx U3/Iyy U4/Izz 0]
+  const v4d ntpm = -lane(m, 3);                               // −U1/m
 
-  // Rotational stages.
-  const v4d m = u * c.inv_inertia;
-  const v4d W1 = W, E1 = E;
-  const v4d D1 = rotational_rates(c, m, W1);
-  const v4d W2 = W + c.hh * D1, E2 = E + c.hh * W1;
-  const v4d D2 = rotational_rates(c, m, W2);
-  const v4d W3 = W + c.hh * D2, E3 = E + c.hh * W2;
-  const v4d D3 = rotational_rates(c, m, W3);
-  const v4d W4 = W + c.h * D3, E4 = E + c.h * W3;
-  const v4d D4 = rotational_rates(c, m, W4);
+  // Rotational stages (W_j, E_j of the comment above, with W_2, E_3, E_4 re-associated so that
+  // they follow M and Ẇ_2 by one multiply-add).
+  const v4d g1 = gyro(c, W);
+  const v4d D1 = mr - g1;
+  const v4d W2 = (W - c.hh * g1) + c.hh * mr;
+  const v4d E2 = E + c.hh * W;
+  const v4d E3 = (E2 - c.hqq * g1) + c.hqq * mr;
+  const v4d D2 = mr - gyro(c, W2);
+  const v4d W3 = W + c.hh * D2;
+  const v4d E4 = (E + c.h * W) + c.hsq2 * D2;
+  const v4d D3 = mr - gyro(c, W3);
+  const v4d W4 = W + c.h * D3;
+  const v4d D4 = mr - gyro(c, W4);
 
   // Stage angles transposed to one stage per lane, their sin/cos, the accelerations.
-  const v4d t12lo = __builtin_shuffle(E1, E2, v4i{0, 4, 2, 6});  // φ1 φ2 ψ1 ψ2
-  const v4d t12hi = __builtin_shuffle(E1, E2, v4i{1, 5, 3, 7});  // θ1 θ2 0 0
+  const v4d t12lo = __builtin_shuffle(E, E2, v4i{0, 4, 2, 6});  // φ1 φ2 ψ1 ψ2
+  const v4d t12hi = __builtin_shuffle(E, E2, v4i{1, 5, 3, 7});  // θ1 θ2 0 0
   const v4d t34lo = __builtin_shuffle(E3, E4, v4i{0, 4, 2, 6});
   const v4d t34hi = __builtin_shuffle(E3, E4, v4i{1, 5, 3, 7});
   v4d sphi, cphi, sth, cth, spsi, cpsi;
   sincos_fast_lanes(__builtin_shuffle(t12lo, t34lo, v4i{0, 1, 4, 5}), sphi, cphi);
   sincos_fast_lanes(__builtin_shuffle(t12hi, t34hi, v4i{0, 1, 4, 5}), sth, cth);
-  const v4d psi = __builtin_shuffle(t12lo, t34lo, v4i{2, 3, 6, 7});
-  sincos_fast_lanes(psi, spsi, cpsi);
-  const double tpm = u[3] / c.mass;
+  sincos_fast_lanes(__builtin_shuffle(t12lo, t34lo, v4i{2, 3, 6, 7}), spsi, cpsi);
   const v4d cphi_sth = cphi * sth;
-  const v4d ax = -(cphi_sth * cpsi + sphi * spsi) * tpm;
-  const v4d ay = -(cphi_sth * spsi - sphi * cpsi) * tpm;
-  const v4d az = c.grav - (cphi * cth) * tpm;
+  const v4d ax = (cphi_sth * cpsi + sphi * spsi) * ntpm;
+  const v4d ay = (cphi_sth * spsi - sphi * cpsi) * ntpm;
+  const v4d az = c.grav + (cphi * cth) * ntpm;
   // Back to one vector per stage: A_j = [ax ay az 0] of stage j.
   const v4d u0 = __builtin_shuffle(ax, ay, v4i{0, 4, 2, 6});  // ax1 ay1 ax3 ay3
   const v4d u1 = __builtin_shuffle(ax, ay, v4i{1, 5, 3, 7});  // ax2 ay2 ax4 ay4
@@ -160,14 +164,14 @@ QUADLAB_ALWAYS_INLINE void small_angle_step(const StepConstants& c, v4d& X, v4d&
   const v4d A4 = __builtin_shuffle(u1, u3, v4i{2, 3, 6, 7});
 
   // RK4 update. Lane 3 of Xi is ξψ, whose stage derivatives are the stage yaw angles.
-  const v4d esum = (E1 + 2.0 * E2) + (2.0 * E3 + E4);  // lane 2: ψ₁ + 2ψ₂ + 2ψ₃ + ψ₄
+  const v4d esum = (E + 2.0 * E2) + (2.0 * E3 + E4);  // lane 2: ψ₁ + 2ψ₂ + 2ψ₃ + ψ₄
   const v4d xi_ref = __builtin_shuffle(ref_sum, -esum, v4i{0, 1, 2, 6});
   const v4d a12 = A1 + A2;
-  Xi = Xi + ((c.h * X + (c.hsq2 * V + c.hcube12 * a12)) - c.h6 * xi_ref);
-  X = X + (c.h * V + c.hsq6 * (a12 + A3));
-  V = V + c.h6 * ((A1 + 2.0 * A2) + (2.0 * A3 + A4));
-  E = E + c.h6 * ((W1 + 2.0 * W2) + (2.0 * W3 + W4));
-  W = W + c.h6 * (((D1 + 2.0 * D2) + 2.0 * D3) + D4);
+  Xi = ((Xi + (c.h * X + c.hsq2 * V)) - c.h6 * xi_ref) + c.hcube12 * a12;
+  X = (X + c.h * V) + c.hsq6 * (a12 + A3);
+  V = (V + c.h6 * (A1 + A4)) + c.h3 * (A2 + A3);
+  E = E + c.h6 * ((W + 2.0 * W2) + (2.0 * W3 + W4));
+  W = (W + c.h6 * ((D1 + 2.0 * D2) + 2.0 * D3)) + c.h6 * D4;
 }
 
 QUADLAB_ALWAYS_INLINE LoopState run_small_angle(const StepConstants& constants, const LoopState& s0,
@@ -224,25 +228,25 @@ StepConstants step_constants(const HoverLqiWorkload& w) {
   c.h = h;
   c.hh = 0.5 * h;
   c.h6 = h / 6.0;
+  c.h3 = 2.0 * c.h6;  // exactly twice h/6
   c.hsq6 = h * h / 6.0;
   c.hsq2 = 0.5 * h * h;
+  c.hqq = 0.25 * h * h;
   c.hcube12 = h * h * h / 12.0;
-  c.mass = P.mass_kg;
   c.grav = P.gravity_m_s2;
   sincos_fast(0.1 * c.hh, c.sh, c.ch);
   sincos_fast(0.1 * h, c.sf, c.cf);
   const double jr_omega = P.rotor_inertia_kg_m2 * P.gyro_rotor_speed_rad_s;
-  const double ix = 1.0 / P.Ixx_kg_m2, iy = 1.0 / P.Iyy_kg_m2, iz = 1.0 / P.Izz_kg_m2;
-  c.inv_inertia = v4d{ix, iy, iz, 0.0};
+  const double ix = 1.0 / P.Ixx_kg_m2, iy = 1.0 / P.Iyy_kg_m2, iz = 1.0 / P.Izz_kg_m2, im = 1.0 / P.mass_kg;
   c.gyro_d = v4d{(P.Izz_kg_m2 - P.Iyy_kg_m2) * ix, (P.Ixx_kg_m2 - P.Izz_kg_m2) * iy,
                  (P.Iyy_kg_m2 - P.Ixx_kg_m2) * iz, 0.0};
   c.gyro_e = v4d{jr_omega * ix, -jr_omega * iy, 0.0, 0.0};
-  c.ubar = v4d{0.0, 0.0, 0.0, P.hover_thrust_N()};
   constexpr int kColumn[16] = {kX, kY, kZ, kVx, kVy, kVz, kPhi, kTheta, kPsi, kP, kQ, kR, kXiX, kXiY, kXiZ, kXiPsi};
   for (int j = 0; j < 16; ++j) {
     const int col = kColumn[j];
-    c.Kcol[j] = v4d{w.K(kU2, col), w.K(kU3, col), w.K(kU4, col), w.K(kU1, col)};
+    c.Kcol[j] = v4d{w.K(kU2, col) * ix, w.K(kU3, col) * iy, w.K(kU4, col) * iz, w.K(kU1, col) * im};
   }
+  c.mbar = v4d{0.0, 0.0, 0.0, P.hover_thrust_N() * im} + c.Kcol[5] * -0.3;  // s_ref's vz = −0.3
   return c;
 }
 

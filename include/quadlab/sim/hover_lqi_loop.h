@@ -12,15 +12,18 @@
 // (hover_lqi_augmented_model) with Q = I₁₆, R = I₄.
 //
 // HoverLqiSimulator is the fast engine: fixed-size types, no allocation, the helix's sin/cos once
-// per step (the half- and full-step values by an exact angle-addition rotation), and the block
-// structure of K (altitude, yaw and lateral channels decouple at hover) exploited when K has it.
-// With small-angle kinematics (the workload's) the RK4 step is restructured so that its sines and
-// cosines do not form a serial chain: the rotational subsystem (φ θ ψ p q r) needs no trigonometry
-// and, with the input held, does not depend on position or velocity, so its four stages come first;
-// the twelve sin/cos of the four stages' angles are then independent and evaluated two stages per
-// SSE2 vector (sincos_fast_lanes, sim/fast_math.h); the translational stages have a closed form.
-// Other kinematics take the general stage-by-stage RK4 (run_stagewise). The plain reference
-// implementation both are tested against (to 1e-9) is sim/hover_lqi_reference.h.
+// per step (the half- and full-step values by an exact angle-addition rotation). With small-angle
+// kinematics (the workload's) the RK4 step is restructured so that its sines and cosines do not
+// form a serial chain: the rotational subsystem (φ θ ψ p q r) needs no trigonometry and, with the
+// input held, does not depend on position or velocity, so its four stages come first; the twelve
+// sin/cos of the four stages' angles are then independent and evaluated as three 4-lane vectors
+// (sincos_fast_lanes, sim/fast_math.h); the translational stages have a closed form. The state is
+// held in 4-lane vectors, the gain product is taken column by column (the same cost for any K, so
+// the block structure is not needed there), and the loop is compiled for the x86-64 baseline and
+// for AVX2, chosen at run time (same bits). Other kinematics take the general stage-by-stage RK4
+// (run_stagewise), which exploits the block structure of K (altitude, yaw and lateral channels
+// decouple at hover) when K has it. The plain reference implementation both are tested against
+// (to 1e-9) is sim/hover_lqi_reference.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -85,7 +88,8 @@ class HoverLqiSimulator {
     return workload_.params.kinematics == models::Kinematics::kSmallAngle;
   }
 
-  /// True when K's off-block entries are all ≤ 1e-12·max|K| and the block-sparse product is used.
+  /// True when K's off-block entries are all ≤ 1e-12·max|K|; run_stagewise then uses the
+  /// block-sparse product (the restructured step's column-wise product costs the same for any K).
   bool uses_block_gain() const { return block_gain_; }
   const HoverLqiWorkload& workload() const { return workload_; }  ///< the workload it runs
 

@@ -64,7 +64,7 @@ void register_run(CLI::App& app, GlobalOptions&) {
                "files, seeds and warnings; exit 2 with file:line:column (1 if a design fails)");
   check->add_option("study", study, "Study file (YAML)")->required();
   set_action(check, [] {
-    const studies::StudyCheck c = studies::check_study_file(study);
+    const studies::StudyCheck c = studies::check_study_file_with_designs(study);
     Json data = Json::array();
     for (const auto& [field, file] : c.data_files) data.push_back({{"field", field}, {"file", file}});
     return Json{{"study", c.study},          {"valid", true},

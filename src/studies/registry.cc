@@ -16,7 +16,6 @@
 #include "quadlab/core/error.h"
 #include "quadlab/io/output.h"
 #include "quadlab/studies/hover_6dof.h"
-#include "quadlab/studies/hover_6dof_guard_rails.h"
 #include "quadlab/studies/rig_1dof.h"
 
 // git describe of the source tree when the library was built (cmake/git_describe.cmake); a build
@@ -48,19 +47,13 @@ StudyCheck check_rig_1dof(const io::ConfigNode& root) {
   }
   // The IMU noise generator of the simulations (models::Mpu6050, std::mt19937).
   c.seeds["simulation.imu.seed"] = s.imu.seed;
-  const StudyWarnings w = check_rig_1dof_designs(s);
-  c.warnings = w.warnings_json();
-  c.guard_rails_checked = w.checked_json();
   return c;
 }
 
 StudyCheck check_hover_6dof(const io::ConfigNode& root) {
-  const Hover6dofStudy s = load_hover_6dof(root);
+  (void)load_hover_6dof(root);
   StudyCheck c;
   c.study = "hover-6dof";  // deterministic: no data files, no random numbers
-  const StudyWarnings w = check_hover_6dof_designs(s);
-  c.warnings = w.warnings_json();
-  c.guard_rails_checked = w.checked_json();
   return c;
 }
 

@@ -42,8 +42,8 @@ struct StudyCheck {
   /// an empty object for a deterministic study.
   io::Json seeds = io::Json::object();
   /// Design-time guard-rail warnings (controllability, Riccati conditioning, controller sample
-  /// time; as results.json's `warnings`, see study_warnings.h): the designs are computed, the
-  /// simulations are not.
+  /// time; as results.json's `warnings`, see study_warnings.h); filled by
+  /// check_study_file_with_designs only (the designs are computed, the simulations are not).
   io::Json warnings = io::Json::array();
   /// The design-time checks that ran (as results.json's `guard_rails_checked`).
   io::Json guard_rails_checked = io::Json::array();
@@ -53,10 +53,9 @@ struct StudyCheck {
 /// NumericalError.
 using StudyRunner = StudyOutput (*)(const io::ConfigNode& root);
 
-/// Loads and validates a study from its parsed file (every field, every data file it names through
-/// the readers the run uses, and the designs with their design-time guard rails) without running
-/// any simulation. Throws InputError (or NumericalError for a design that fails) like the runner
-/// would.
+/// Loads and validates a study from its parsed file (every field and weight, every data file it
+/// names through the readers the run uses) without running any design or simulation. Throws
+/// InputError like the runner would.
 using StudyChecker = StudyCheck (*)(const io::ConfigNode& root);
 
 /// One row of the study table.
@@ -74,14 +73,20 @@ const std::vector<StudyEntry>& registered_studies();
 /// the key is missing or names no known study (with the list of known studies and a suggestion).
 const StudyEntry& study_entry(const io::ConfigNode& root);
 
-/// Validates a parsed study file without running its simulations: dispatch on `study:`, the
-/// study's loader (types, units, ranges, unknown keys, weights), every data file through the
-/// reader the run uses, and the designs (InputError / NumericalError as the run would throw,
-/// design-time guard-rail warnings in the result).
+/// Validates a parsed study file without running it: dispatch on `study:`, the study's loader
+/// (types, units, ranges, unknown keys, weights) and every data file through the reader the run
+/// uses. Throws InputError. (The fuzz target fuzz_study calls this; it links no design code.)
 StudyCheck check_study(const io::ConfigNode& root);
 
 /// Loads `path` and checks it (check_study). Throws InputError.
 StudyCheck check_study_file(const std::string& path);
+
+/// What `quadlab check` runs: check_study_file, then every design the study computes with its
+/// design-time guard rails (check_rig_1dof_designs, check_hover_6dof_designs) into `warnings`
+/// and `guard_rails_checked` — everything a run does before its simulations. Throws InputError
+/// as check_study_file and for data that give no usable design, NumericalError for a design
+/// that fails (as the run would). Defined in registry_check.cc (kept out of the fuzz build).
+StudyCheck check_study_file_with_designs(const std::string& path);
 
 /// Loads `path`, reads `study:` (an unknown name is an InputError at its line listing the known
 /// studies with a suggestion), runs it and returns its output without writing anything.

@@ -48,6 +48,18 @@ loops:
     max_states: [100, 100, 0.17453292519943295, 0.17453292519943295, 0.01, 0.01]
     max_inputs: [10, 10]     # rad (as the script)
 
+# Table 3.1 asks overshoot ≤ 5 % in every channel; the thesis's loops above give 6.78 % in z (and
+# the cascade redesign started from the thesis's XY maxima gives 5.3–7.2 % in x, y whatever the
+# bandwidth ratio). The redesigned loops (used by the x/y scenarios on the nonlinear plant and by
+# the trajectories) change only these maxima; results.redesign and requirements show the effect.
+redesign:
+  altitude:                  # z vz dz: climb rate weighted more (1 m/s, was 10/3.6), integral less (0.2 m·s, was 0.1)
+    max_states: [1000, 1.0, 0.2]
+    max_inputs: [10]
+  xy:                        # x y vx vy dx dy: integral weight lowered (dx, dy 0.05 m·s, was 0.01); R scaled by ρ (cascade)
+    max_states: [100, 100, 0.17453292519943295, 0.17453292519943295, 0.05, 0.05]
+    max_inputs: [10, 10]
+
 simulation:
   dt_s: 0.001                # RK4 step and control period of the nonlinear runs
 
@@ -108,3 +120,4 @@ uncertainty:                 # docs/montecarlo.md; values in the unit of each ke
   stability: {max_angle_deg: 60, max_final_error: 0.2}
   saturate_rotors: true
   worst_case_metric: tracking_helix.rms_error_m
+  design: redesign           # the redesign above (meets Table 3.1; the default), or thesis for the thesis's loops

@@ -40,6 +40,7 @@ Json definition_json(const CampaignDefinition& d) {
               {"seed", d.id.seed},
               {"runs", d.id.runs},
               {"uncertainty", d.uncertainty},
+              {"controller", d.controller},
               {"parameters", params},
               {"metrics", metrics},
               {"nominal_metrics", nominal},
@@ -71,6 +72,7 @@ CampaignDefinition definition_from_json(const Json& c, const std::string& src) {
     d.id.seed = member(c, "seed", src, "campaign").get<std::uint64_t>();
     d.id.runs = member(c, "runs", src, "campaign").get<long>();
     d.uncertainty = member(c, "uncertainty", src, "campaign");
+    d.controller = member(c, "controller", src, "campaign");
     for (const auto& p : member(c, "parameters", src, "campaign")) {
       d.parameter_names.push_back(member(p, "name", src, "campaign.parameters[]").get<std::string>());
       d.nominal_parameters.push_back(member(p, "nominal", src, "campaign.parameters[]").get<double>());
@@ -408,6 +410,7 @@ Json campaign_results(const CampaignDefinition& def, const std::vector<RunRecord
                 {"runs", def.id.runs}}},
               {"units", "SI: m, s, rad, N, kg, kg·m²; overshoot in %"},
               {"uncertainty", def.uncertainty},
+              {"controller", def.controller},
               {"metrics", metrics},
               {"parameters", params},
               {"nominal_stable", def.nominal.stable},

@@ -5,110 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 
 #include "quadlab/core/error.h"
+#include "quadlab/io/json.h"
 #include "quadlab/lti/step_info.h"
-#include "quadlab/models/mixer.h"
-#include "quadlab/sim/integrators.h"
 
 namespace quadlab::montecarlo {
 namespace {
 
 using namespace models;  // NOLINT: state index names
 using studies::Channel;
-
-// Loop state: 12 plant states, integrators, rotor speeds (as studies::simulate_hover_loop).
-constexpr int kDphi = 12, kDtheta = 13, kDpsi = 14, kDz = 15, kDx = 16, kDy = 17, kRotor = 18;
-constexpr int kLoopStates = 22;
-using LoopVec = Eigen::Matrix<double, kLoopStates, 1>;
-using Noise = Eigen::Matrix<double, 12, 1>;
-
-struct Held {
-  RotorSpeeds omega_cmd = RotorSpeeds::Zero();
-  double phi_c = 0.0, theta_c = 0.0;
-  Noise noise = Noise::Zero();
-};
-
-class PerturbedLoop {
- public:
-  PerturbedLoop(const HoverCampaign& c, const HoverPlant& plant, bool xy_loop)
-      : plant_(plant),
-        mixer_(c.study.vehicle),
-        xy_loop_(xy_loop),
-        hover_thrust_(c.study.vehicle.hover_thrust_N()),
-        arm_(c.study.vehicle.arm_length_m),
-        lag_(plant.motor_time_constant_s >= 0.5 * c.study.dt_s),
-        inv_tau_(lag_ ? 1.0 / plant.motor_time_constant_s : 0.0) {
-    const studies::HoverGains& g = xy_loop ? c.cascade_gains : c.thesis_gains;
-    K_att_ = g.K_att;
-    K_alt_ = g.K_alt;
-    K_xy_ = g.K_xy;
-    if (c.uncertainty.saturate_rotors) limits_ = c.study.rotor_limits;
-  }
-  bool lag() const { return lag_; }
-
-  Held control(const LoopVec& z, const Noise& n, const studies::HoverReferences& r) const {
-    Held h;
-    h.noise = n;
-    const Noise m = z.head<12>() + n;  // what the controller measures
-    if (xy_loop_) {
-      Eigen::Matrix<double, 6, 1> e;
-      e << m[kX], m[kY], m[kVx], m[kVy], z[kDx], z[kDy];
-      const Eigen::Vector2d a = -K_xy_ * e;
-      h.phi_c = a[0];
-      h.theta_c = a[1];
-    } else {
-      h.phi_c = r.phi;
-      h.theta_c = r.theta;
-    }
-    Eigen::Matrix<double, 11, 1> ea;
-    ea << m[kVx], m[kVy], m[kPhi], m[kTheta], m[kPsi], m[kP], m[kQ], m[kR], z[kDphi], z[kDtheta], z[kDpsi];
-    const Eigen::Vector3d mom = -K_att_ * ea;
-    const Eigen::Vector3d ez(m[kZ], m[kVz], z[kDz]);
-    const double du1 = -(K_alt_ * ez)(0, 0);
-    Input6 u;
-    u << hover_thrust_ + du1, mom[0], mom[1], mom[2];
-    h.omega_cmd = mixer_.allocate(u, limits_).rotor_speeds_rad_s;  // nominal mixer
-    return h;
-  }
-
-  LoopVec derivative(const LoopVec& z, const Held& h, const studies::HoverReferences& r) const {
-    LoopVec dz = LoopVec::Zero();
-    RotorSpeeds w = h.omega_cmd;
-    if (lag_) {
-      w = z.segment<4>(kRotor);
-      dz.segment<4>(kRotor) = (h.omega_cmd - w) * inv_tau_;
-    }
-    const RotorSpeeds w2 = w.cwiseAbs2();
-    double F[4];
-    for (int i = 0; i < 4; ++i) F[i] = plant_.Kf[i] * w2[i] + plant_.thrust_offset_N[i];
-    Input6 u;
-    u << F[0] + F[1] + F[2] + F[3], arm_ * (F[3] - F[1]), arm_ * (F[0] - F[2]),
-        plant_.Km[0] * w2[0] - plant_.Km[1] * w2[1] + plant_.Km[2] * w2[2] - plant_.Km[3] * w2[3];
-    const State6 x = z.head<12>();
-    dz.head<12>() = quadrotor_derivative<double>(plant_.body, x, u);
-    const Noise& n = h.noise;
-    dz[kDphi] = h.phi_c - (z[kPhi] + n[kPhi]);
-    dz[kDtheta] = h.theta_c - (z[kTheta] + n[kTheta]);
-    dz[kDpsi] = r.psi - (z[kPsi] + n[kPsi]);
-    dz[kDz] = r.z - (z[kZ] + n[kZ]);
-    dz[kDx] = r.x - (z[kX] + n[kX]);
-    dz[kDy] = r.y - (z[kY] + n[kY]);
-    return dz;
-  }
-
- private:
-  const HoverPlant& plant_;
-  Mixer mixer_;
-  bool xy_loop_;
-  double hover_thrust_, arm_;
-  bool lag_;
-  double inv_tau_;
-  RotorLimits limits_;
-  Eigen::Matrix<double, 3, 11> K_att_;
-  Eigen::Matrix<double, 1, 3> K_alt_;
-  Eigen::Matrix<double, 2, 6> K_xy_;
-};
 
 bool is_angle(Channel c) { return c == Channel::kPhi || c == Channel::kTheta || c == Channel::kPsi; }
 int state_of(Channel c) {
@@ -131,66 +39,53 @@ studies::HoverReferences step_reference(Channel c, double v) {
   return r;
 }
 
+studies::HoverLoopConfig scenario_config(const HoverCampaign& c, const HoverPlant& plant, const HoverScenario& s,
+                                         std::uint64_t noise_seed, bool with_noise) {
+  const HoverUncertainty& u = c.uncertainty;
+  studies::HoverLoopConfig cfg;
+  cfg.params = c.study.vehicle;
+  cfg.xy_loop = !s.channel || *s.channel == Channel::kX || *s.channel == Channel::kY;
+  cfg.gains = cfg.xy_loop ? c.cascade_gains : c.single_loop_gains;
+  cfg.plant = studies::PlantKind::kNonlinear;
+  cfg.saturate = u.saturate_rotors;
+  cfg.rotor_limits = c.study.rotor_limits;
+  cfg.dt_s = c.study.dt_s;
+  cfg.actual_plant = plant;
+  // RK4 is unstable on Ω̇ = −Ω/τ for τ below about dt/2.8: such a lag is simulated as none.
+  if (!(plant.motor_lag.time_constant_s >= 0.5 * c.study.dt_s)) cfg.actual_plant->motor_lag.time_constant_s = 0.0;
+  if (with_noise) cfg.noise = u.noise;
+  cfg.noise_seed = noise_seed;
+  cfg.stop_tilt_rad = u.stability.max_angle_rad;
+  return cfg;
+}
+
 HoverScenarioTrace simulate(const HoverCampaign& c, const HoverPlant& plant, const HoverScenario& s,
                             std::uint64_t noise_seed, long record_every, bool with_noise) {
-  if (record_every < 1) record_every = 1;
   const HoverUncertainty& u = c.uncertainty;
-  const bool xy = !s.channel || *s.channel == Channel::kX || *s.channel == Channel::kY;
-  const PerturbedLoop loop(c, plant, xy);
-  const double dt = c.study.dt_s;
   const double duration = s.channel ? u.scenarios.step_duration_s : u.scenarios.tracking_duration_s;
-  const long steps = std::lround(duration / dt);
-  const auto refs = [&](double t) {
-    if (s.channel) return step_reference(*s.channel, amplitude_of(c, *s.channel));
-    const sim::PositionReference p = sim::trajectory_reference(*u.scenarios.tracking, t, c.study.trajectory_options);
-    studies::HoverReferences r;
-    r.x = p.position_m.x();
-    r.y = p.position_m.y();
-    r.z = p.position_m.z();
-    return r;
-  };
-  // Noise standard deviations in state order.
-  Noise sigma;
-  sigma << u.noise.position_m, u.noise.position_m, u.noise.position_m, u.noise.velocity_m_s, u.noise.velocity_m_s,
-      u.noise.velocity_m_s, u.noise.angle_rad, u.noise.angle_rad, u.noise.angle_rad, u.noise.rate_rad_s,
-      u.noise.rate_rad_s, u.noise.rate_rad_s;
-  const bool noisy = with_noise && u.noise.any();
-  Rng rng(noise_seed);
-
-  LoopVec z = LoopVec::Zero();
-  z.segment<4>(kRotor).setConstant(c.study.vehicle.hover_rotor_speed_rad_s());
+  const long steps = std::lround(duration / c.study.dt_s);
+  std::function<studies::HoverReferences(double)> refs;
+  if (s.channel) {
+    const studies::HoverReferences r = step_reference(*s.channel, amplitude_of(c, *s.channel));
+    refs = [r](double) { return r; };
+  } else {
+    refs = [&](double t) {
+      const sim::PositionReference p = sim::trajectory_reference(*u.scenarios.tracking, t, c.study.trajectory_options);
+      studies::HoverReferences r;
+      r.x = p.position_m.x();
+      r.y = p.position_m.y();
+      r.z = p.position_m.z();
+      return r;
+    };
+  }
+  studies::HoverRun run =
+      studies::simulate_hover_loop(scenario_config(c, plant, s, noise_seed, with_noise), refs, steps, record_every);
   HoverScenarioTrace tr;
-  std::vector<double> ts{0.0};
-  std::vector<State6> xs{State6::Zero()};
-  Noise n = Noise::Zero();
-  for (long k = 0; k < steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    if (noisy) {
-      for (int i = 0; i < 12; ++i) n[i] = sigma[i] > 0.0 ? sigma[i] * rng.normal() : 0.0;
-    }
-    const Held h = loop.control(z, n, refs(t));
-    sim::rk4_step([&](double tau, const LoopVec& v) { return loop.derivative(v, h, refs(tau)); }, t, dt, z);
-    if (!z.allFinite()) {
-      tr.finite = false;
-      break;
-    }
-    const double tilt = std::max(std::abs(z[kPhi]), std::abs(z[kTheta]));
-    tr.max_tilt_rad = std::max(tr.max_tilt_rad, tilt);
-    if (tilt > u.stability.max_angle_rad) {
-      tr.within_angle = false;
-      break;
-    }
-    if ((k + 1) % record_every == 0) {
-      ts.push_back(static_cast<double>(k + 1) * dt);
-      xs.push_back(z.head<12>());
-    }
-  }
-  tr.t.resize(static_cast<Eigen::Index>(ts.size()));
-  tr.states.resize(12, static_cast<Eigen::Index>(ts.size()));
-  for (std::size_t i = 0; i < ts.size(); ++i) {
-    tr.t[static_cast<Eigen::Index>(i)] = ts[i];
-    tr.states.col(static_cast<Eigen::Index>(i)) = xs[i];
-  }
+  tr.t = std::move(run.t);
+  tr.states = std::move(run.states);
+  tr.finite = run.finite;
+  tr.within_angle = !(run.stopped && run.finite);
+  tr.max_tilt_rad = run.max_tilt_rad;
   return tr;
 }
 
@@ -274,19 +169,55 @@ HoverCampaign make_hover_campaign(const io::ConfigNode& root) {
 
   const auto& s = c.study;
   const studies::ThesisLoops loops = studies::design_thesis_loops(s.vehicle, s.attitude, s.altitude, s.xy);
-  c.thesis_gains = loops.gains();
-  c.cascade_gains = c.thesis_gains;
+  std::optional<studies::CascadeDesign> cascade;
+  const studies::BrysonSpec* xy_maxima = &s.xy;
+  const studies::BrysonSpec* altitude_maxima = &s.altitude;
+  if (c.uncertainty.design == HoverDesign::kRedesign) {
+    if (!root.has("redesign")) {
+      const io::ConfigNode where = u->find("design") ? u->at("design") : *u;
+      where.fail("runs the study's redesign (the default design), but the study file has no redesign: section "
+                 "(docs/study-hover-6dof.md); add it, or set uncertainty.design: thesis for the thesis's loops");
+    }
+    const studies::HoverRedesign re = studies::design_redesign(s, loops);
+    c.single_loop_gains = re.gains;
+    c.cascade_gains = re.gains;
+    cascade = re.cascade;
+    xy_maxima = &s.xy_redesign;
+    altitude_maxima = &s.altitude_redesign;
+  } else {
+    c.single_loop_gains = loops.gains();
+    c.cascade_gains = c.single_loop_gains;
+    cascade = studies::design_cascade(s.vehicle, loops, s.xy, s.cascade_bandwidth_ratio);
+  }
   bool needs_cascade = c.uncertainty.scenarios.tracking.has_value();
   for (Channel ch : c.uncertainty.scenarios.steps) needs_cascade = needs_cascade || ch == Channel::kX || ch == Channel::kY;
-  if (needs_cascade) {
-    const studies::CascadeDesign cd = studies::design_cascade(s.vehicle, loops, s.xy, s.cascade_bandwidth_ratio);
-    if (!cd.stable) {
-      throw NumericalError(fmt::format("the nominal designed cascade is not stable (largest real part {}); raise "
-                                       "cascade.bandwidth_ratio", cd.poles.real().maxCoeff()));
-    }
-    c.cascade_gains.K_xy = cd.K_xy;
+  if (needs_cascade && !cascade->stable) {
+    throw NumericalError(fmt::format("the nominal designed cascade is not stable (largest real part {}); raise "
+                                     "cascade.bandwidth_ratio", cascade->poles.real().maxCoeff()));
   }
+  c.cascade_gains.K_xy = cascade->K_xy;
+  const bool re = c.uncertainty.design == HoverDesign::kRedesign;
+  c.controller = {
+      {"design", to_string(c.uncertainty.design)},
+      {"description",
+       re ? "the study's redesign (results.redesign): thesis attitude loop, altitude loop from redesign.altitude, "
+            "XY loop of the time-scale-separated cascade from redesign.xy; phi, theta, psi, z steps without the "
+            "XY loop, x, y steps and tracking through the cascade"
+          : "the thesis's loops (attitude, altitude); x, y steps and tracking through the time-scale-separated "
+            "cascade designed from the thesis's XY maxima (the thesis's own XY loop is unstable in cascade)"},
+      {"K_att", io::matrix_to_json(c.single_loop_gains.K_att)},
+      {"K_alt", io::matrix_to_json(c.single_loop_gains.K_alt)},
+      {"K_xy", io::matrix_to_json(c.cascade_gains.K_xy)},
+      {"bandwidth_ratio", s.cascade_bandwidth_ratio},
+      {"rho", cascade->rho},
+      {"altitude_max_states", io::vector_to_json(altitude_maxima->max_states)},
+      {"xy_max_states", io::vector_to_json(xy_maxima->max_states)}};
   return c;
+}
+
+studies::HoverLoopConfig hover_scenario_config(const HoverCampaign& c, const HoverPlant& plant, const HoverScenario& s,
+                                               std::uint64_t noise_seed) {
+  return scenario_config(c, plant, s, noise_seed, true);
 }
 
 HoverScenarioTrace simulate_hover_scenario(const HoverCampaign& c, const HoverPlant& plant, const HoverScenario& s,
@@ -314,6 +245,7 @@ CampaignDefinition hover_campaign_definition(const HoverCampaign& c, const std::
   d.id.study = "hover-6dof";
   d.id.study_hash = fnv1a64_hex(study_text);
   d.uncertainty = to_json(c.uncertainty);
+  d.controller = c.controller;
   d.id.uncertainty_hash = fnv1a64_hex(d.uncertainty.dump());
   d.id.seed = seed;
   d.id.runs = runs;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "quadlab/core/error.h"
+#include "quadlab/io/json.h"
 
 namespace quadlab::montecarlo {
 namespace {
@@ -42,43 +43,91 @@ const char* kShort = R"(  parameters:
     Kf: {dist: normal, sigma_rel: 0.03}
     thrust_offset_N: {dist: uniform, min: -0.03, max: 0.03}
   sensor_noise: {angle_rad: 0.001, position_m: 0.001}
-  scenarios: {steps: [phi, z], step_duration_s: 1.5, tracking: none}
+  scenarios: {steps: [phi, z], step_duration_s: 3, tracking: none}
   worst_case_metric: step_z.overshoot_percent
 )";
 
-TEST(McHover, NominalPlantReproducesTheStudySimulator) {
-  // With the nominal plant, no noise and no saturation, the campaign's loop (controller on the
-  // measured state, nominal mixer, per-rotor forces) is the study's simulate_hover_loop up to the
-  // rounding of the U → Ω → U round trip. Tolerance 1e-9 (rad, m, m/s, rad/s) over 3 s.
-  for (const char* tau : {"0 ", "0.02 "}) {
-    const std::string study = replaced(bundled_study(), "motor_time_constant_s: 0 ", std::string("motor_time_constant_s: ") + tau);
-    const HoverCampaign c = campaign(R"(  parameters:
-    mass_kg: {dist: normal, sigma_rel: 0.05}
-  scenarios: {steps: [phi, x], step_duration_s: 3, tracking: none}
-  saturate_rotors: false
-)", study);
-    for (studies::Channel ch : {studies::Channel::kPhi, studies::Channel::kX}) {
-      const bool xy = ch == studies::Channel::kX;
-      const HoverScenarioTrace mine = simulate_hover_scenario(c, c.nominal, HoverScenario{ch}, 1, 5);
-      studies::HoverLoopConfig cfg;
-      cfg.params = c.study.vehicle;
-      cfg.gains = xy ? c.cascade_gains : c.thesis_gains;
-      cfg.plant = studies::PlantKind::kNonlinear;
-      cfg.xy_loop = xy;
-      cfg.saturate = false;
-      cfg.rotor_limits = c.study.rotor_limits;
-      cfg.motor_lag = c.study.motor_lag;
-      cfg.dt_s = c.study.dt_s;
-      const double amp = xy ? c.study.nonlinear_position_amplitude_m : c.study.nonlinear_angle_amplitude_rad;
-      studies::HoverReferences r;
-      (xy ? r.x : r.phi) = amp;
-      const studies::HoverRun ref = studies::simulate_hover_loop(cfg, [&](double) { return r; }, 3000, 5);
-      ASSERT_EQ(mine.t.size(), ref.t.size());
-      ASSERT_TRUE(mine.finite);
-      EXPECT_LT((mine.states - ref.states).cwiseAbs().maxCoeff(), 1e-9) << tau << " " << studies::to_string(ch);
-      EXPECT_GT(ref.states.cwiseAbs().maxCoeff(), 0.05);  // something happened
-    }
+const io::Json& golden() {
+  static const io::Json g = io::read_json_file(std::string(QUADLAB_SOURCE_DIR) + "/tests/golden/hover/hover_golden.json");
+  return g;
+}
+
+// Steps of x and z over 10 s (the study's step length), no tracking; `design` appended.
+HoverCampaign steps_campaign(const std::string& design) {
+  return campaign("  parameters:\n    mass_kg: {dist: normal, sigma_rel: 0.05}\n"
+                  "  scenarios: {steps: [x, z], step_duration_s: 10, tracking: none}\n" + design);
+}
+
+// The campaign runs the controller the study file selects (default: the redesign). Its nominal
+// run (nominal plant, no noise, on the study's simulator) against the scipy goldens of the linear
+// loops (tests/golden/hover, make_golden.py): the 1 m z step is linear in U1 at level attitude,
+// so only the 1 kHz sampled control and the 5 ms sample grid differ (0.003 points for the
+// redesign, 0.015 for the thesis loop): 0.03 percentage points. The x step runs through the
+// attitude dynamics of the nonlinear plant (the study: 3.708 % vs 3.735 % linear): 0.05 points.
+TEST(McHover, CampaignRunsTheSelectedDesign) {
+  const std::size_t x_os = 0, z_os = 4;  // step_x.overshoot_percent, step_z.overshoot_percent
+  const HoverCampaign re = steps_campaign("");
+  ASSERT_EQ(re.metrics[z_os].key(), "step_z.overshoot_percent");
+  EXPECT_EQ(re.uncertainty.design, HoverDesign::kRedesign);
+  EXPECT_EQ(re.controller["design"], "redesign");
+  EXPECT_EQ(to_json(re.uncertainty)["design"], "redesign");  // part of the campaign's hash
+  const RunRecord rn = nominal_hover_run(re);
+  ASSERT_TRUE(rn.stable);
+  EXPECT_NEAR(*rn.metrics[z_os], golden()["redesign_altitude"]["step"]["overshoot_percent"].get<double>(), 0.03);
+  EXPECT_NEAR(*rn.metrics[x_os], golden()["cascade"]["step_x"]["overshoot_percent"].get<double>(), 0.05);
+  EXPECT_LT(*rn.metrics[z_os], 5.0);  // Table 3.1
+  EXPECT_LT(*rn.metrics[x_os], 5.0);
+  // The redesigned altitude gain is the golden one.
+  const io::Json& Kg = golden()["redesign_altitude"]["K"];
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(re.single_loop_gains.K_alt(0, j), Kg[0][j].get<double>(), 1e-8 * std::abs(Kg[0][j].get<double>()));
+
+  const HoverCampaign th = steps_campaign("  design: thesis\n");
+  EXPECT_EQ(th.controller["design"], "thesis");
+  const RunRecord tn = nominal_hover_run(th);
+  ASSERT_TRUE(tn.stable);
+  EXPECT_NEAR(*tn.metrics[z_os], golden()["step"]["z"]["overshoot_percent"].get<double>(), 0.03);
+  EXPECT_GT(*tn.metrics[z_os], 5.0);  // the thesis's altitude loop misses Table 3.1
+  EXPECT_GT(*tn.metrics[x_os], 5.0);  // so does the cascade from the thesis's XY maxima
+  EXPECT_NE(to_json(th.uncertainty).dump(), to_json(re.uncertainty).dump());
+
+  // The default design needs the study's redesign: section.
+  std::string study = bundled_study();
+  const auto p = study.find("\nredesign:");
+  ASSERT_NE(p, std::string::npos);
+  study.replace(p, 10, "\nredesign_removed:");
+  const std::string body = study.substr(0, p) + study.substr(study.find("\nsimulation:"));
+  try {
+    campaign("  parameters:\n    mass_kg: {dist: normal, sigma_rel: 0.05}\n", body);
+    ADD_FAILURE() << "ran the redesign without a redesign: section";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no redesign: section"), std::string::npos) << e.what();
   }
+  EXPECT_NO_THROW(campaign("  parameters:\n    mass_kg: {dist: normal, sigma_rel: 0.05}\n  design: thesis\n", body));
+  EXPECT_THROW(campaign("  parameters:\n    mass_kg: {dist: normal, sigma_rel: 0.05}\n  design: thesys\n"), InputError);
+}
+
+// The campaign's scenario is the study's simulator with the run's plant, noise and stop rule.
+TEST(McHover, ScenarioConfigCarriesThePlantNoiseAndStopRule) {
+  const HoverCampaign c = campaign(kShort);
+  HoverPlant p = c.nominal;
+  p.body.mass_kg *= 1.1;
+  p.motor_lag.time_constant_s = 0.2 * c.study.dt_s;  // below dt/2: simulated as no lag
+  const studies::HoverLoopConfig cfg = hover_scenario_config(c, p, HoverScenario{studies::Channel::kZ}, 42);
+  ASSERT_TRUE(cfg.actual_plant.has_value());
+  EXPECT_EQ(cfg.actual_plant->body.mass_kg, p.body.mass_kg);
+  EXPECT_EQ(cfg.actual_plant->motor_lag.time_constant_s, 0.0);
+  EXPECT_EQ(cfg.params.mass_kg, c.study.vehicle.mass_kg);  // the controller keeps the nominal model
+  EXPECT_FALSE(cfg.xy_loop);
+  EXPECT_EQ(cfg.gains.K_alt, c.single_loop_gains.K_alt);
+  EXPECT_EQ(cfg.noise.angle_rad, 0.001);
+  EXPECT_EQ(cfg.noise_seed, 42u);
+  EXPECT_EQ(cfg.stop_tilt_rad, c.uncertainty.stability.max_angle_rad);
+  EXPECT_TRUE(cfg.saturate);
+  p.motor_lag.time_constant_s = 0.02;
+  EXPECT_EQ(hover_scenario_config(c, p, HoverScenario{studies::Channel::kZ}, 42).actual_plant->motor_lag.time_constant_s,
+            0.02);
+  EXPECT_TRUE(hover_scenario_config(c, p, HoverScenario{std::nullopt}, 42).xy_loop);  // tracking: cascade
 }
 
 TEST(McHover, ParametersChangeThePlantNotTheController) {
@@ -170,7 +219,8 @@ TEST(McHover, SummaryHasTheDistributionsAndTheWorstCase) {
   const auto rec = run_campaign(0, n, 2, [&](long i) { return run_hover_campaign(c, 3, i); });
   const CampaignDefinition def = hover_campaign_definition(c, "text", 3, n);
   const io::Json j = campaign_results(def, rec);
-  // The φ step of the nonlinear plant does not overshoot within 1.5 s (0 % in every run); z does.
+  // The φ step of the nonlinear plant does not overshoot within 3 s (0 % in every run); z does
+  // (the redesigned altitude loop peaks near 2.1 s).
   EXPECT_EQ(j["metrics"]["step_phi"]["overshoot_percent"]["max"].get<double>(), 0.0);
   const auto& os = j["metrics"]["step_z"]["overshoot_percent"];
   EXPECT_EQ(os["count"], 6);

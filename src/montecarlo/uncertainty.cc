@@ -148,8 +148,11 @@ std::vector<MetricInfo> hover_metrics(const CampaignScenarios& sc) {
 
 HoverUncertainty load_hover_uncertainty(const io::ConfigNode& u, const studies::Hover6dofStudy& nominal) {
   if (!u.is_map()) u.fail("must be a mapping with parameters:, sensor_noise:, scenarios:, ... (docs/montecarlo.md)");
-  u.check_keys({"parameters", "sensor_noise", "scenarios", "stability", "saturate_rotors", "worst_case_metric"});
+  u.check_keys({"parameters", "sensor_noise", "scenarios", "stability", "saturate_rotors", "worst_case_metric",
+                "design"});
   HoverUncertainty h;
+  h.design = u.choice("design", {{"redesign", HoverDesign::kRedesign}, {"thesis", HoverDesign::kThesis}},
+                      HoverDesign::kRedesign);
   if (const auto ps = u.find("parameters")) {
     std::vector<std::string> known;
     for (const auto& s : kSpecs) known.emplace_back(s.key);
@@ -252,6 +255,7 @@ io::Json to_json(const HoverUncertainty& u) {
   io::Json steps = io::Json::array();
   for (auto c : u.scenarios.steps) steps.push_back(studies::to_string(c));
   return io::Json{
+      {"design", to_string(u.design)},
       {"parameters", params},
       {"sensor_noise",
        {{"position_m", u.noise.position_m}, {"velocity_m_s", u.noise.velocity_m_s},
@@ -287,15 +291,9 @@ std::vector<double> nominal_parameter_values(const HoverUncertainty& u, const st
   return v;
 }
 
-HoverPlant nominal_plant(const studies::Hover6dofStudy& s) {
-  HoverPlant p;
-  p.body = s.vehicle;
-  p.Kf.fill(s.vehicle.thrust_coeff_N_s2);
-  p.Km.fill(s.vehicle.moment_coeff_N_m_s2);
-  p.thrust_offset_N.fill(0.0);
-  p.motor_time_constant_s = s.motor_lag.time_constant_s;
-  return p;
-}
+const char* to_string(HoverDesign d) { return d == HoverDesign::kThesis ? "thesis" : "redesign"; }
+
+HoverPlant nominal_plant(const studies::Hover6dofStudy& s) { return studies::nominal_hover_plant(s.vehicle, s.motor_lag); }
 
 std::vector<double> sample_parameters(const HoverUncertainty& u, std::uint64_t seed, std::uint64_t run) {
   std::vector<double> v;
@@ -321,7 +319,7 @@ HoverPlant perturbed_plant(const HoverUncertainty& u, const HoverPlant& nominal,
       case HoverParameter::kKf: for (int i = 0; i < 4; ++i) p.Kf[i] = values[k + i]; break;
       case HoverParameter::kKm: for (int i = 0; i < 4; ++i) p.Km[i] = values[k + i]; break;
       case HoverParameter::kThrustOffset: for (int i = 0; i < 4; ++i) p.thrust_offset_N[i] = values[k + i]; break;
-      case HoverParameter::kMotorTimeConstant: p.motor_time_constant_s = values[k]; break;
+      case HoverParameter::kMotorTimeConstant: p.motor_lag.time_constant_s = values[k]; break;
     }
     k += n;
   }

@@ -14,6 +14,7 @@
 #include "quadlab/lti/analysis.h"
 #include "quadlab/lti/response.h"
 #include "quadlab/lti/step_info.h"
+#include "quadlab/montecarlo/random.h"  // the portable noise generator (a leaf header: <random> only)
 #include "quadlab/sim/sampled_loop.h"
 
 namespace quadlab::studies {
@@ -29,24 +30,50 @@ using SimState = Eigen::Matrix<double, kSimStates, 1>;
 constexpr int kCascadeStates = 18;  // without rotor speeds
 
 struct Control {
-  Input6 u = Input6::Zero();             // applied input (no motor lag)
+  Input6 u = Input6::Zero();             // applied input (design-model plant without motor lag)
   RotorSpeeds omega_cmd = RotorSpeeds::Zero();
   double phi_c = 0, theta_c = 0;         // attitude references held over the step
   bool saturated = false;
+  State6 noise = State6::Zero();         // measurement noise held over the step
 };
+
+// U of a HoverPlant from its rotor speeds (HoverPlant's comment: per-rotor eq. 3.3).
+Input6 vehicle_input(const HoverPlant& v, const RotorSpeeds& w) {
+  const RotorSpeeds w2 = w.cwiseAbs2();
+  double F[4];
+  for (int i = 0; i < 4; ++i) F[i] = v.Kf[i] * w2[i] + v.thrust_offset_N[i];
+  const double l = v.body.arm_length_m;
+  Input6 u;
+  u << F[0] + F[1] + F[2] + F[3], l * (F[3] - F[1]), l * (F[0] - F[2]),
+      v.Km[0] * w2[0] - v.Km[1] * w2[1] + v.Km[2] * w2[2] - v.Km[3] * w2[3];
+  return u;
+}
 
 struct LoopModel {
   const HoverLoopConfig& cfg;
   Mixer mixer;
   Linearization lin;
-  explicit LoopModel(const HoverLoopConfig& c) : cfg(c), mixer(c.params), lin(linearize_hover(c.params)) {}
+  const HoverPlant* vehicle;  // the simulated vehicle when it differs from cfg.params
+  MotorLag lag;               // the simulated plant's motor lag
+  bool noisy;
+  explicit LoopModel(const HoverLoopConfig& c)
+      : cfg(c),
+        mixer(c.params),
+        lin(linearize_hover(c.params)),
+        vehicle(c.actual_plant ? &*c.actual_plant : nullptr),
+        lag(vehicle ? vehicle->motor_lag : c.motor_lag),
+        noisy(c.noise.any()) {}
 
-  Control control(const SimState& z, const HoverReferences& r) const {
+  // `n`: measurement noise of this step (used only when `noisy`).
+  Control control(const SimState& z, const HoverReferences& r, const State6& n) const {
     Control c;
     const HoverGains& g = cfg.gains;
+    // What the controller measures (the integrator states are its own).
+    const State6 m = noisy ? State6(z.head<12>() + n) : State6(z.head<12>());
+    if (noisy) c.noise = n;
     if (cfg.xy_loop) {
       Eigen::Matrix<double, 6, 1> e;
-      e << z[kX], z[kY], z[kVx], z[kVy], z[kDx], z[kDy];
+      e << m[kX], m[kY], m[kVx], m[kVy], z[kDx], z[kDy];
       const Eigen::Vector2d a = -g.K_xy * e;
       c.phi_c = a[0];
       c.theta_c = a[1];
@@ -55,12 +82,12 @@ struct LoopModel {
       c.theta_c = r.theta;
     }
     Eigen::Matrix<double, 11, 1> ea;
-    ea << z[kVx], z[kVy], z[kPhi], z[kTheta], z[kPsi], z[kP], z[kQ], z[kR], z[kDphi], z[kDtheta], z[kDpsi];
-    const Eigen::Vector3d m = -g.K_att * ea;
-    const Eigen::Vector3d ez(z[kZ], z[kVz], z[kDz]);
+    ea << m[kVx], m[kVy], m[kPhi], m[kTheta], m[kPsi], m[kP], m[kQ], m[kR], z[kDphi], z[kDtheta], z[kDpsi];
+    const Eigen::Vector3d mom = -g.K_att * ea;
+    const Eigen::Vector3d ez(m[kZ], m[kVz], z[kDz]);
     const double du1 = -(g.K_alt * ez)(0, 0);
-    c.u << cfg.params.hover_thrust_N() + du1, m[0], m[1], m[2];
-    if (cfg.plant == PlantKind::kNonlinear && (cfg.saturate || cfg.motor_lag.enabled())) {
+    c.u << cfg.params.hover_thrust_N() + du1, mom[0], mom[1], mom[2];
+    if (cfg.plant == PlantKind::kNonlinear && (cfg.saturate || lag.enabled() || vehicle)) {
       const RotorLimits limits = cfg.saturate ? cfg.rotor_limits : RotorLimits{};
       const Allocation a = mixer.allocate(c.u, limits);
       c.omega_cmd = a.rotor_speeds_rad_s;
@@ -74,22 +101,39 @@ struct LoopModel {
     SimState dz = SimState::Zero();
     const State6 x = z.head<12>();
     Input6 u = c.u;
-    if (cfg.plant == PlantKind::kNonlinear && cfg.motor_lag.enabled()) {
-      const RotorSpeeds w = z.segment<4>(kRotor);
-      u = mixer.mix(w);
-      dz.segment<4>(kRotor) = cfg.motor_lag.derivative(w, c.omega_cmd);
-    }
-    if (cfg.plant == PlantKind::kNonlinear) {
+    if (cfg.plant == PlantKind::kNonlinear && vehicle) {
+      RotorSpeeds w = c.omega_cmd;
+      if (lag.enabled()) {
+        w = z.segment<4>(kRotor);
+        dz.segment<4>(kRotor) = lag.derivative(w, c.omega_cmd);
+      }
+      dz.head<12>() = quadrotor_derivative<double>(vehicle->body, x, vehicle_input(*vehicle, w));
+    } else if (cfg.plant == PlantKind::kNonlinear) {
+      if (lag.enabled()) {
+        const RotorSpeeds w = z.segment<4>(kRotor);
+        u = mixer.mix(w);
+        dz.segment<4>(kRotor) = lag.derivative(w, c.omega_cmd);
+      }
       dz.head<12>() = quadrotor_derivative<double>(cfg.params, x, u);
     } else {
       dz.head<12>() = lin.A * x + lin.B * (u - lin.trim.u);
     }
-    dz[kDphi] = c.phi_c - z[kPhi];
-    dz[kDtheta] = c.theta_c - z[kTheta];
-    dz[kDpsi] = r.psi - z[kPsi];
-    dz[kDz] = r.z - z[kZ];
-    dz[kDx] = r.x - z[kX];
-    dz[kDy] = r.y - z[kY];
+    if (noisy) {
+      const State6& n = c.noise;
+      dz[kDphi] = c.phi_c - (z[kPhi] + n[kPhi]);
+      dz[kDtheta] = c.theta_c - (z[kTheta] + n[kTheta]);
+      dz[kDpsi] = r.psi - (z[kPsi] + n[kPsi]);
+      dz[kDz] = r.z - (z[kZ] + n[kZ]);
+      dz[kDx] = r.x - (z[kX] + n[kX]);
+      dz[kDy] = r.y - (z[kY] + n[kY]);
+    } else {
+      dz[kDphi] = c.phi_c - z[kPhi];
+      dz[kDtheta] = c.theta_c - z[kTheta];
+      dz[kDpsi] = r.psi - z[kPsi];
+      dz[kDz] = r.z - z[kZ];
+      dz[kDx] = r.x - z[kX];
+      dz[kDy] = r.y - z[kY];
+    }
     return dz;
   }
 };
@@ -218,8 +262,20 @@ ThesisLoops design_thesis_loops(const QuadrotorParams& P, const BrysonSpec& atti
   return {design_loop(sub.attitude, attitude), design_loop(sub.altitude, altitude), design_loop(sub.xy, xy)};
 }
 
+HoverPlant nominal_hover_plant(const QuadrotorParams& P, const MotorLag& lag) {
+  HoverPlant p;
+  p.body = P;
+  p.Kf.fill(P.thrust_coeff_N_s2);
+  p.Km.fill(P.moment_coeff_N_m_s2);
+  p.thrust_offset_N.fill(0.0);
+  p.motor_lag = lag;
+  return p;
+}
+
 HoverRun simulate_hover_loop(const HoverLoopConfig& cfg, const std::function<HoverReferences(double)>& refs,
                              long steps, long record_every) {
+  if (cfg.actual_plant && cfg.plant != PlantKind::kNonlinear)
+    throw InputError("simulate_hover_loop: actual_plant needs the nonlinear plant");
   if (record_every < 1) record_every = 1;
   const LoopModel model(cfg);
   SimState z = SimState::Zero();
@@ -232,22 +288,52 @@ HoverRun simulate_hover_loop(const HoverLoopConfig& cfg, const std::function<Hov
   run.states.col(0) = z.head<12>();
   long col = 1;
   bool saturated = false;
+  // Measurement noise: one standard normal per state with σ > 0 and control step, in state order.
+  const SensorNoise& sn = cfg.noise;
+  const std::array<double, 12> sigma = {sn.position_m,   sn.position_m,   sn.position_m, sn.velocity_m_s,
+                                        sn.velocity_m_s, sn.velocity_m_s, sn.angle_rad,  sn.angle_rad,
+                                        sn.angle_rad,    sn.rate_rad_s,   sn.rate_rad_s, sn.rate_rad_s};
+  montecarlo::Rng rng(cfg.noise_seed);
+  State6 noise = State6::Zero();
   const auto control = [&](double t, const SimState& s) {
-    Control c = model.control(s, refs(t));
+    if (model.noisy) {
+      for (int i = 0; i < 12; ++i) noise[i] = sigma[i] > 0.0 ? sigma[i] * rng.normal() : 0.0;
+    }
+    Control c = model.control(s, refs(t), noise);
     saturated = saturated || c.saturated;
     return c;
   };
   const auto f = [&](double tau, const SimState& s, const Control& c) { return model.derivative(s, c, refs(tau)); };
+  const bool may_stop = std::isfinite(cfg.stop_tilt_rad);
+  bool diverged = false;
   const auto observe = [&](long k, double t, const SimState& s, const Control&) {
+    if (may_stop) {
+      if (!s.allFinite()) {
+        run.stopped = diverged = true;
+        return;
+      }
+      const double tilt = std::max(std::abs(s[kPhi]), std::abs(s[kTheta]));
+      run.max_tilt_rad = std::max(run.max_tilt_rad, tilt);
+      if (tilt > cfg.stop_tilt_rad) {
+        run.stopped = true;
+        return;
+      }
+    }
     if (k % record_every == 0 && col < n) {
       run.t[col] = t;
       run.states.col(col) = s.head<12>();
       ++col;
     }
   };
-  sim::run_sampled_loop(f, control, observe, z, cfg.dt_s, 0, steps);
+  if (!may_stop) {
+    sim::run_sampled_loop(f, control, observe, z, cfg.dt_s, 0, steps);
+  } else {
+    for (long k = 0; k < steps && !run.stopped; ++k) sim::run_sampled_loop(f, control, observe, z, cfg.dt_s, k, 1);
+    run.t.conservativeResize(col);
+    run.states.conservativeResize(12, col);
+  }
   run.saturated = saturated;
-  run.finite = run.states.allFinite();
+  run.finite = !diverged && run.states.allFinite();
   return run;
 }
 
@@ -263,7 +349,7 @@ Matrix cascade_closed_loop_matrix(const QuadrotorParams& P, const HoverGains& g)
   for (int j = 0; j < kCascadeStates; ++j) {
     SimState z = SimState::Zero();
     z[j] = 1.0;
-    A.col(j) = model.derivative(z, model.control(z, zero), zero).head<kCascadeStates>();
+    A.col(j) = model.derivative(z, model.control(z, zero, State6::Zero()), zero).head<kCascadeStates>();
   }
   return A;
 }
@@ -291,6 +377,14 @@ double bandwidth_rad_s(const lti::StateSpace& sys, Eigen::Index input, Eigen::In
     (gain(mid) < target ? hi : lo) = mid;
   }
   return std::sqrt(lo * hi);
+}
+
+HoverRedesign design_redesign(const Hover6dofStudy& s, const ThesisLoops& loops) {
+  HoverRedesign r{design_loop(hover_subsystems(s.vehicle).altitude, s.altitude_redesign),
+                  design_cascade(s.vehicle, loops, s.xy_redesign, s.cascade_bandwidth_ratio), loops.gains()};
+  r.gains.K_xy = r.cascade.K_xy;
+  r.gains.K_alt = r.altitude.K;
+  return r;
 }
 
 CascadeDesign design_cascade(const QuadrotorParams& P, const ThesisLoops& loops, const BrysonSpec& xy, double ratio) {
@@ -361,15 +455,14 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   // Cascade: the thesis's loops in cascade, and the redesign.
   const Matrix A_thesis_cascade = cascade_closed_loop_matrix(P, loops.gains());
   const ComplexVector thesis_poles = lti::sorted_eigenvalues(A_thesis_cascade);
-  const CascadeDesign cd = design_cascade(P, loops, s.xy_redesign, s.cascade_bandwidth_ratio);
-  D.cascade_thesis_poles = thesis_poles;
-  D.cascade_designed_poles = cd.poles;
   // The redesigned gains (Table 3.1): thesis attitude loop, redesigned altitude loop, XY loop of
   // the cascade redesign. Used for x/y on the nonlinear plant and for the trajectories.
-  const LoopDesign alt_re = design_loop(hover_subsystems(P).altitude, s.altitude_redesign);
-  HoverGains cascade_gains = loops.gains();
-  cascade_gains.K_xy = cd.K_xy;
-  cascade_gains.K_alt = alt_re.K;
+  const HoverRedesign redesign = design_redesign(s, loops);
+  const CascadeDesign& cd = redesign.cascade;
+  const LoopDesign& alt_re = redesign.altitude;
+  const HoverGains& cascade_gains = redesign.gains;
+  D.cascade_thesis_poles = thesis_poles;
+  D.cascade_designed_poles = cd.poles;
 
   // Linear cascade step metrics for x, y (references x_r, y_r enter ḋx, ḋy: rows 16, 17).
   Json cascade_metrics;

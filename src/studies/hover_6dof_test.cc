@@ -201,6 +201,145 @@ TEST(Hover6dof, MotorLagInAltitudeLoopMatchesLinearPredictionAndLowersDamping) {
   EXPECT_GT((y - y0).cwiseAbs().maxCoeff(), 0.05);  // the lag visibly changes the response
 }
 
+// ---- A simulated plant that differs from the design model, measurement noise, the stop rule ----
+
+HoverRun hold_run(const HoverLoopConfig& cfg, const HoverReferences& r, long steps, long every = 1) {
+  return simulate_hover_loop(cfg, [r](double) { return r; }, steps, every);
+}
+
+HoverLoopConfig nominal_config(bool xy_loop) {
+  HoverLoopConfig cfg;
+  cfg.params = bundled().vehicle;
+  cfg.gains = xy_loop ? design_redesign(bundled(), loops()).gains : loops().gains();
+  cfg.xy_loop = xy_loop;
+  return cfg;
+}
+
+TEST(Hover6dof, RedesignIsTheThesisAttitudeLoopWithTheRedesignedAltitudeAndCascade) {
+  const HoverRedesign re = design_redesign(bundled(), loops());
+  EXPECT_EQ(re.gains.K_att, loops().attitude.K);
+  EXPECT_EQ(re.gains.K_alt, design_loop(models::hover_subsystems(bundled().vehicle).altitude,
+                                        bundled().altitude_redesign).K);
+  EXPECT_EQ(re.gains.K_xy, design_cascade(bundled().vehicle, loops(), bundled().xy_redesign,
+                                          bundled().cascade_bandwidth_ratio).K_xy);
+  EXPECT_TRUE(re.cascade.stable);
+  EXPECT_EQ(re.altitude.K, re.gains.K_alt);
+}
+
+// The design model passed as actual_plant (equal rotors, no offsets, same lag) is the nominal
+// loop: the controller's U goes through the allocation Ω² = M⁻¹U and back through the per-rotor
+// sums, which only rounds (~1e-16 relative per step); over 3 s the states agree to 1e-9.
+TEST(Hover6dof, ActualPlantEqualToTheDesignModelIsTheNominalLoop) {
+  for (const double tau : {0.0, 0.02}) {
+    for (const bool xy : {false, true}) {
+      HoverLoopConfig cfg = nominal_config(xy);
+      cfg.motor_lag.time_constant_s = tau;
+      HoverReferences r;
+      (xy ? r.x : r.phi) = xy ? 1.0 : 0.1;
+      const HoverRun ref = hold_run(cfg, r, 3000, 5);
+      cfg.actual_plant = nominal_hover_plant(cfg.params, cfg.motor_lag);
+      cfg.motor_lag.time_constant_s = 0.5;  // ignored: the actual plant's own lag applies
+      const HoverRun run = hold_run(cfg, r, 3000, 5);
+      ASSERT_EQ(run.t.size(), ref.t.size());
+      EXPECT_LT((run.states - ref.states).cwiseAbs().maxCoeff(), 1e-9) << tau << " " << xy;
+      EXPECT_GT(ref.states.cwiseAbs().maxCoeff(), 0.05);  // something happened
+    }
+  }
+}
+
+// The controller keeps the design model (hover feed-forward m̄g, mixer); the plant has its own
+// body and rotors. The run starts at the design model's hover, so over the first control step the
+// held input is the hover input and the plant moves open loop with constant accelerations
+// z̈ = g − ΣF/m, q̇ = l (F1 − F3)/Iyy, ṗ = l (F4 − F2)/Ixx: after t = dt, z = ½ z̈ t² etc. RK4 is
+// exact on these quadratics; the tilt couplings are O(1e-10) relative, hence 1e-6 relative.
+TEST(Hover6dof, ActualPlantHasItsOwnMassThrustSlopesAndOffsets) {
+  const models::QuadrotorParams& P = bundled().vehicle;
+  const double t = 1e-3, g = P.gravity_m_s2, T0 = P.hover_thrust_N(), l = P.arm_length_m;
+  const long k = 1;  // one step of dt = 1 ms
+  HoverLoopConfig cfg = nominal_config(false);
+  {
+    HoverPlant heavy = nominal_hover_plant(P, {});
+    heavy.body.mass_kg *= 1.2;
+    cfg.actual_plant = heavy;
+    const HoverRun run = hold_run(cfg, {}, k);
+    const double expect = 0.5 * (g - T0 / heavy.body.mass_kg) * t * t;  // sinks (z down)
+    EXPECT_NEAR(run.states(models::kZ, k), expect, 1e-6 * expect);
+  }
+  {
+    HoverPlant strong = nominal_hover_plant(P, {});
+    for (double& kf : strong.Kf) kf *= 1.1;
+    cfg.actual_plant = strong;
+    const HoverRun run = hold_run(cfg, {}, k);
+    const double expect = 0.5 * (g - 1.1 * T0 / P.mass_kg) * t * t;  // climbs
+    EXPECT_NEAR(run.states(models::kZ, k), expect, 1e-6 * std::abs(expect));
+  }
+  // One offset at a time: the gyroscopic term Jr·Ω couples p and q (0.74 rad/s per rad/s), which
+  // feeds back into the tested axis only at third order, ~(0.74 t)² ≈ 5e-7 relative: 1e-5.
+  {
+    HoverPlant offset = nominal_hover_plant(P, {});
+    offset.thrust_offset_N = {0.0, 0.0, 0.0, -0.02};  // rotor 4 (left): a roll moment
+    cfg.actual_plant = offset;
+    const HoverRun run = hold_run(cfg, {}, k);
+    const double phi = 0.5 * l * (-0.02) / P.Ixx_kg_m2 * t * t;
+    EXPECT_NEAR(run.states(models::kPhi, k), phi, 1e-5 * std::abs(phi));
+  }
+  {
+    HoverPlant offset = nominal_hover_plant(P, {});
+    offset.thrust_offset_N = {0.05, 0.0, 0.0, 0.0};  // rotor 1 (front): a pitch moment
+    cfg.actual_plant = offset;
+    const HoverRun run = hold_run(cfg, {}, k);
+    const double theta = 0.5 * l * 0.05 / P.Iyy_kg_m2 * t * t;
+    EXPECT_NEAR(run.states(models::kTheta, k), theta, 1e-5 * theta);
+    // The integrators remove the offsets' effect: after 6 s the attitude is back near 0.
+    const HoverRun late = hold_run(cfg, {}, 6000, 100);
+    ASSERT_TRUE(late.finite);
+    EXPECT_LT(std::abs(late.states(models::kTheta, late.t.size() - 1)), 0.01 * late.states.row(models::kTheta).cwiseAbs().maxCoeff());
+  }
+  cfg.plant = PlantKind::kLinear;
+  EXPECT_THROW(hold_run(cfg, {}, 10), InputError);
+}
+
+TEST(Hover6dof, MeasurementNoiseIsSeededAndOnlyEntersWhatTheControllerSees) {
+  HoverLoopConfig cfg = nominal_config(true);
+  const HoverRun clean = hold_run(cfg, {}, 2000, 10);
+  EXPECT_EQ(clean.states.cwiseAbs().maxCoeff(), 0.0);  // hover is an equilibrium
+  cfg.noise_seed = 99;  // no σ: the seed changes nothing
+  EXPECT_EQ(hold_run(cfg, {}, 2000, 10).states, clean.states);
+  cfg.noise.position_m = 0.01;
+  cfg.noise.angle_rad = 0.001;
+  const HoverRun a = hold_run(cfg, {}, 2000, 10);
+  const HoverRun b = hold_run(cfg, {}, 2000, 10);
+  EXPECT_EQ(a.states, b.states);  // same seed, same noise
+  cfg.noise_seed = 100;
+  const HoverRun c = hold_run(cfg, {}, 2000, 10);
+  EXPECT_GT((a.states - c.states).cwiseAbs().maxCoeff(), 0.0);
+  // The vehicle reacts to measurement noise, but far less than the noise itself: the loops
+  // low-pass it (x, y, z stay well within σ = 1 cm).
+  const double pos = a.states.topRows(3).cwiseAbs().maxCoeff();
+  EXPECT_GT(pos, 1e-6);
+  EXPECT_LT(pos, 0.01);
+}
+
+TEST(Hover6dof, StopTiltEndsADivergingRunAndKeepsTheSamplesBefore) {
+  HoverLoopConfig cfg = nominal_config(false);
+  cfg.motor_lag.time_constant_s = 0.3;  // destroys the attitude loop (poles near −190 rad/s)
+  HoverReferences r;
+  r.phi = 0.1;
+  const HoverRun full = hold_run(cfg, r, 3000, 5);
+  EXPECT_FALSE(full.stopped);
+  EXPECT_EQ(full.t.size(), 601);
+  cfg.stop_tilt_rad = 1.0;
+  const HoverRun run = hold_run(cfg, r, 3000, 5);
+  ASSERT_TRUE(run.stopped);
+  EXPECT_TRUE(run.finite);
+  EXPECT_GT(run.max_tilt_rad, 1.0);
+  ASSERT_LT(run.t.size(), full.t.size());
+  ASSERT_GT(run.t.size(), 2);
+  // Up to the stop, the same trajectory; every kept sample is within the bound.
+  EXPECT_EQ(run.states, full.states.leftCols(run.t.size()));
+  EXPECT_LE(run.states.topRows(8).bottomRows(2).cwiseAbs().maxCoeff(), 1.0);
+}
+
 TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
   const StudyOutput o = run_hover_6dof(io::ConfigNode::load_string(short_study(), "short.yaml"));
   const io::Json& r = o.results;

@@ -51,6 +51,10 @@ TEST(CliMontecarlo, ThreadCountDoesNotChangeTheResults) {
   EXPECT_EQ(j["study"], "hover-6dof");
   EXPECT_EQ(j["campaign"]["runs"], 6);
   EXPECT_EQ(j["campaign"]["seed"], 5);
+  // The campaign says which controller ran: the study's redesign (the example's `design:`).
+  EXPECT_EQ(j["controller"]["design"], "redesign");
+  EXPECT_EQ(j["uncertainty"]["design"], "redesign");
+  EXPECT_EQ(j["controller"]["K_alt"][0].size(), 3u);
   for (const char* k : {"count", "mean", "std", "min", "p5", "p50", "p95", "max", "max_run"})
     EXPECT_TRUE(j["metrics"]["step_phi"]["overshoot_percent"].contains(k)) << k;
   EXPECT_TRUE(j["metrics"]["tracking_helix"]["rms_error_m"].contains("p95"));
@@ -161,6 +165,12 @@ TEST(CliMontecarlo, BadInputsExitWith2AndSayWhy) {
   EXPECT_NE(r.err.find("campaign.yaml:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("uncertainty.parameters.mass_kg.dist must be one of normal, uniform, got 'lognormal'"),
             std::string::npos) << r.err;
+  // An unknown design.
+  const std::string bad_design = short_campaign("  design: redesign ", "  design: redesgn ");
+  const auto rd = run_cli("montecarlo " + bad_design + " --runs 2 --seed 1 --out " + out);
+  EXPECT_EQ(rd.exit_code, 2);
+  EXPECT_NE(rd.err.find("uncertainty.design must be one of redesign, thesis, got 'redesgn'"), std::string::npos)
+      << rd.err;
   // A study without an uncertainty section.
   expect2("montecarlo " + source_path("examples/hover-6dof/study.yaml") + " --runs 2 --seed 1 --out " + out,
           "has no uncertainty: section");

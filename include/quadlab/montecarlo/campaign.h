@@ -44,6 +44,10 @@ struct CampaignId {
 struct CampaignDefinition {
   CampaignId id;  ///< identifies the campaign: study, study and uncertainty hashes, seed, runs
   io::Json uncertainty;                    ///< canonical JSON of the uncertainty section
+  /// The controller the runs used (study-specific: for hover-6dof which design, its gains and
+  /// maxima); echoed in results.json `controller`. Determined by the study file and uncertainty,
+  /// so covered by their hashes.
+  io::Json controller;
   std::vector<std::string> parameter_names;  ///< uncertain parameters, in study-file order
   std::vector<double> nominal_parameters;  ///< same order
   std::vector<MetricInfo> metrics;         ///< the scenario metrics recorded per run

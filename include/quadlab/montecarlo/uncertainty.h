@@ -15,6 +15,7 @@
 //     stability: {max_angle_deg: 60, max_final_error: 0.2}
 //     saturate_rotors: true
 //     worst_case_metric: tracking_helix.rms_error_m
+//     design: redesign                 # or thesis: which of the study's controllers runs
 #pragma once
 
 #include <array>
@@ -75,15 +76,22 @@ struct UncertainParameter {
 };
 
 /// White Gaussian measurement noise added to the state the controller sees at each control step
-/// (standard deviations; 0 = none). The simulated plant itself is not affected.
-struct SensorNoise {
-  double position_m = 0.0;    ///< x, y, z [m]
-  double velocity_m_s = 0.0;  ///< vx, vy, vz [m/s]
-  double angle_rad = 0.0;     ///< φ, θ, ψ [rad]
-  double rate_rad_s = 0.0;    ///< p, q, r [rad/s]
-  /// Whether any standard deviation is positive.
-  bool any() const { return position_m > 0 || velocity_m_s > 0 || angle_rad > 0 || rate_rad_s > 0; }
+/// (standard deviations; 0 = none): the hover simulator's own noise model, studies::SensorNoise.
+using SensorNoise = studies::SensorNoise;
+
+/// Which of the study's controllers the campaign runs (`uncertainty.design`).
+enum class HoverDesign {
+  /// `redesign` (default): the loops that meet Table 3.1 — the thesis attitude loop, the altitude
+  /// loop from the study's `redesign.altitude` maxima and the cascade XY loop from `redesign.xy`
+  /// (studies::design_redesign).
+  kRedesign,
+  /// `thesis`: the thesis's attitude and altitude loops; x, y steps and tracking through the
+  /// time-scale-separated cascade designed from the thesis's XY maxima (`loops.xy`), since the
+  /// thesis's own XY loop is unstable in cascade.
+  kThesis,
 };
+/// "redesign" or "thesis" (the `uncertainty.design` values).
+const char* to_string(HoverDesign d);
 
 /// What each run simulates on the nonlinear plant.
 struct CampaignScenarios {
@@ -103,6 +111,7 @@ struct StabilityCriteria {
 
 /// The whole `uncertainty:` section, validated, in SI units.
 struct HoverUncertainty {
+  HoverDesign design = HoverDesign::kRedesign;  ///< the controller the runs use
   std::vector<UncertainParameter> parameters;  ///< in file order
   SensorNoise noise;              ///< noise on what the controller measures
   CampaignScenarios scenarios;    ///< the scenarios each run simulates
@@ -137,14 +146,8 @@ std::vector<std::string> sampled_parameter_names(const HoverUncertainty& u);
 std::vector<double> nominal_parameter_values(const HoverUncertainty& u, const studies::Hover6dofStudy& nominal);
 
 /// The simulated plant of one run: rigid body, per-rotor thrust and moment slopes and thrust
-/// offsets, motor lag. SI units.
-struct HoverPlant {
-  models::QuadrotorParams body;            ///< mass, inertias (Kf/Km of `body` are not used)
-  std::array<double, 4> Kf{};              ///< [N/(rad/s)²]
-  std::array<double, 4> Km{};              ///< [N·m/(rad/s)²]
-  std::array<double, 4> thrust_offset_N{}; ///< [N]
-  double motor_time_constant_s = 0.0;      ///< [s]
-};
+/// offsets, motor lag (SI units) — the hover simulator's studies::HoverPlant.
+using HoverPlant = studies::HoverPlant;
 
 /// The nominal plant of the study (equal rotors, no offsets, the study's motor lag).
 HoverPlant nominal_plant(const studies::Hover6dofStudy& nominal);

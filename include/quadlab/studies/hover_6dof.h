@@ -7,7 +7,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,16 +132,64 @@ ThesisLoops design_thesis_loops(const models::QuadrotorParams& P, const BrysonSp
 /// Which plant the closed-loop simulator integrates.
 enum class PlantKind { kLinear, kNonlinear };
 
-/// Closed-loop configuration of the simulator (plant, gains, which loops, actuators).
+/// A simulated vehicle that differs from the controller's design model (e.g. one Monte Carlo
+/// draw, montecarlo/uncertainty.h): rigid body, per-rotor thrust and moment slopes, thrust
+/// offsets and motor lag. The plant turns the (lagged) rotor speeds Ω_i [rad/s] into its inputs
+/// with eq. 3.3 generalized to per-rotor coefficients (l = body.arm_length_m):
+/// ~~~
+///   F_i = Kf_i Ω_i² + b_i,   U1 = F1 + F2 + F3 + F4,   U2 = l (F4 − F2),   U3 = l (F1 − F3),
+///   U4 = Km_1 Ω1² − Km_2 Ω2² + Km_3 Ω3² − Km_4 Ω4²
+/// ~~~
+/// and integrates eq. 2.33 with body's mass, inertias, Jr, Ω and kinematics.
+struct HoverPlant {
+  models::QuadrotorParams body;             ///< mass, inertias, arm, Jr, Ω (its Kf/Km are not used)
+  std::array<double, 4> Kf{};               ///< thrust slope Kf_i of rotors 1–4 [N/(rad/s)²]
+  std::array<double, 4> Km{};               ///< moment slope Km_i of rotors 1–4 [N·m/(rad/s)²]
+  std::array<double, 4> thrust_offset_N{};  ///< thrust offset b_i of rotors 1–4 [N]
+  models::MotorLag motor_lag;               ///< first-order rotor lag (τ = 0: none)
+};
+
+/// The design model `P` as a HoverPlant: every rotor with P's Kf and Km, no thrust offsets, and
+/// the motor lag `lag`.
+HoverPlant nominal_hover_plant(const models::QuadrotorParams& P, const models::MotorLag& lag);
+
+/// White Gaussian measurement noise: standard deviations of the noise added to the 12 plant
+/// states the controller measures (its state feedback and its integrators), drawn once per
+/// control step and held over the step. 0 = none. The plant itself is not affected.
+struct SensorNoise {
+  double position_m = 0.0;    ///< σ of x, y, z [m]
+  double velocity_m_s = 0.0;  ///< σ of vx, vy, vz [m/s]
+  double angle_rad = 0.0;     ///< σ of φ, θ, ψ [rad]
+  double rate_rad_s = 0.0;    ///< σ of p, q, r [rad/s]
+  /// Whether any standard deviation is positive.
+  bool any() const { return position_m > 0 || velocity_m_s > 0 || angle_rad > 0 || rate_rad_s > 0; }
+};
+
+/// Closed-loop configuration of the simulator (plant, gains, which loops, actuators, and
+/// optionally a plant that differs from the design model, measurement noise and a stop rule).
 struct HoverLoopConfig {
-  models::QuadrotorParams params;  ///< vehicle
+  models::QuadrotorParams params;  ///< the controller's design model (hover feed-forward m·g, mixer)
   HoverGains gains;                ///< gains of the three loops
   PlantKind plant = PlantKind::kNonlinear;  ///< plant integrated
   bool xy_loop = false;        ///< true: the XY loop feeds φ, θ references (cascade)
   bool saturate = false;       ///< allocate through the mixer with rotor_limits
   models::RotorLimits rotor_limits;  ///< used when `saturate`
-  models::MotorLag motor_lag;        ///< motor lag (off by default)
+  models::MotorLag motor_lag;        ///< motor lag of the plant when `actual_plant` is not set (off by default)
   double dt_s = 1e-3;                ///< RK4 step and control period [s]
+  /// The simulated vehicle when it differs from `params` (nonlinear plant only). The controller
+  /// keeps `params` and `gains`: it allocates U to rotor speeds with the mixer of `params` (and
+  /// rotor_limits when `saturate`), and the plant turns those speeds into forces with its own
+  /// coefficients (HoverPlant) and integrates its own body; `motor_lag` is then ignored (the
+  /// plant's own lag applies). nullopt: the plant is `params` with `motor_lag`.
+  std::optional<HoverPlant> actual_plant;
+  SensorNoise noise;             ///< measurement noise (none by default)
+  /// Seed of the noise generator (montecarlo::Rng, portable): a given seed gives the same noise
+  /// sequence on every run, thread and machine. The σ > 0 states draw one standard normal each per
+  /// control step, in state order x y z vx vy vz φ θ ψ p q r.
+  std::uint64_t noise_seed = 0;
+  /// When finite: the run stops after the first step whose state is not finite or has |φ| or |θ|
+  /// above this [rad] (HoverRun::stopped); the samples end before that step. +∞: never stops.
+  double stop_tilt_rad = std::numeric_limits<double>::infinity();
 };
 
 /// References at one time: attitude references are used when the XY loop is off.
@@ -157,9 +208,12 @@ struct HoverRun {
   Matrix states;  ///< 12 × N plant states
   bool saturated = false;  ///< a rotor hit a limit at least once
   bool finite = true;      ///< the state stayed finite
+  bool stopped = false;    ///< stopped early by HoverLoopConfig::stop_tilt_rad (tilt or not finite)
+  double max_tilt_rad = 0.0;  ///< largest |φ|, |θ| after any simulated step (only with a finite stop_tilt_rad)
 };
 
-/// Runs the closed loop from hover at the origin for `steps` steps (sim/sampled_loop.h engine).
+/// Runs the closed loop from hover at the origin (rotors at the hover speed of `params`) for `steps` steps (sim/sampled_loop.h engine). Throws
+/// InputError if `actual_plant` is set with the linear plant.
 HoverRun simulate_hover_loop(const HoverLoopConfig& cfg, const std::function<HoverReferences(double)>& refs,
                              long steps, long record_every = 1);
 
@@ -181,6 +235,19 @@ struct CascadeDesign {
 /// Computes the CascadeDesign for bandwidth ratio `ratio` from the XY maxima `xy` (see the struct).
 CascadeDesign design_cascade(const models::QuadrotorParams& P, const ThesisLoops& loops,
                              const BrysonSpec& xy, double ratio);
+
+/// The redesign that meets Table 3.1 (results.json `redesign`): the thesis attitude loop
+/// unchanged, the altitude loop designed from `altitude_redesign`, and the XY loop of the
+/// time-scale-separated cascade (design_cascade) from `xy_redesign` at `cascade_bandwidth_ratio`.
+struct HoverRedesign {
+  LoopDesign altitude;    ///< redesigned altitude loop (3 states z vz dz, input U1)
+  CascadeDesign cascade;  ///< redesigned XY loop and the poles of the full cascade
+  HoverGains gains;       ///< thesis K_att, redesigned K_alt, the cascade's K_xy
+};
+/// Computes the HoverRedesign of study `s` around its thesis loops `loops`
+/// (design_thesis_loops of the same study). Throws NumericalError if a design fails; an unstable
+/// cascade is returned with cascade.stable = false.
+HoverRedesign design_redesign(const Hover6dofStudy& s, const ThesisLoops& loops);
 
 /// −3 dB bandwidth [rad/s] of input → output of a stable system with DC gain ≈ 1.
 double bandwidth_rad_s(const lti::StateSpace& sys, Eigen::Index input, Eigen::Index output);

@@ -349,5 +349,59 @@ TEST(CliRobust, CheckReadsTheLogAndComputesTheDesigns) {
   }
 }
 
+// The bundled hover study, shortened as tests/cli/hover_cli_test.cc does, with `edits` applied.
+std::string hover_study(const Edits& edits) {
+  std::string y = read_file(source_path("examples/hover-6dof/study.yaml"));
+  for (const auto& [a, b] : Edits{{"step_duration_s: 10", "step_duration_s: 5"},
+                                  {"ramp_duration_s: 20", "ramp_duration_s: 12"},
+                                  {"sine_periods: 20", "sine_periods: 6"},
+                                  {"channels: [phi, theta, psi, x, y, z]", "channels: [phi, x, z]"},
+                                  {"circle_duration_s: 120", "circle_duration_s: 1"},
+                                  {"helix_duration_s: 120", "helix_duration_s: 1"},
+                                  {"complex_helix_duration_s: 250", "complex_helix_duration_s: 1"},
+                                  {"angles_deg: [1, 5, 10, 20, 30, 45, 60]", "angles_deg: [10]"},
+                                  {"positions_m: [0.1, 0.5, 1, 2, 5, 10]", "positions_m: [1]"}}) {
+    replace_once(y, a, b);
+  }
+  for (const auto& [a, b] : edits) replace_once(y, a, b);
+  const std::string path = temp_dir() + "/study.yaml";
+  write_file(path, y);
+  return path;
+}
+
+TEST(CliRobust, HoverGuardRailsInResultsReportAndCheck) {
+  const std::string study = hover_study({});
+  const fs::path out = fs::path(temp_dir()) / "out";
+  const auto r = run_cli("run '" + study + "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto R = nlohmann::json::parse(read_file(out / "results.json"));
+  // The thesis's XY loop (poles near −562 rad/s) run by the 1 ms control loop: sampling at
+  // 2π/0.001 s is only 2π/(0.001·max|p|) ≈ 11 times its fastest pole.
+  double wmax = 0.0;
+  for (const auto& p : R["loops"]["xy"]["poles"]) wmax = std::max(wmax, std::hypot(p[0].get<double>(), p[1].get<double>()));
+  const auto slow = warnings_of(R, "sample_time_too_slow", "xy");
+  ASSERT_EQ(slow.size(), 1u) << R["warnings"].dump(1);
+  EXPECT_NEAR(slow[0]["value"].get<double>(), 2.0 * M_PI / (0.001 * wmax), 1e-9);
+  // The attitude loop's marginal uncontrollable modes (thesis 001 eq. 3.44): its augmented plant
+  // is uncontrollable; its Riccati check is not applicable and not run.
+  EXPECT_EQ(warnings_of(R, "nearly_uncontrollable", "attitude").size(), 1u);
+  for (const auto& c : R["guard_rails_checked"]) {
+    EXPECT_FALSE(c["design"] == "attitude" && c["check"] == "riccati") << c;
+  }
+  // The Table 3.1 scenarios simulate without rotor limits: no saturation warning.
+  for (const auto& w : R["warnings"]) EXPECT_NE(w["code"], "saturation_in_linear_spec") << w;
+  const std::string html = read_file(out / "report.html");
+  EXPECT_NE(html.find("Warnings (numerical guard rails)"), std::string::npos);
+  EXPECT_NE(html.find("sample_time_too_slow"), std::string::npos);
+  // `check` designs the same loops: the same warnings (all design-time here).
+  const auto c = run_cli("check '" + study + "'");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(c.json()["warnings"], R["warnings"]);
+  // A 0.5 ms loop samples the XY loop fast enough (ratio 22 > 20).
+  const auto f = run_cli("check '" + hover_study({{"dt_s: 0.001 ", "dt_s: 0.0005"}}) + "'");
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_TRUE(warnings_of(f.json(), "sample_time_too_slow", "xy").empty()) << f.out;
+}
+
 }  // namespace
 }  // namespace quadlab::testing

@@ -74,11 +74,13 @@ TEST(Pil, TimingAndBudgets) {
   const auto& rep = r.report;
   EXPECT_NEAR(rep.loop_period_s, 0.01, 1e-6);
   EXPECT_LT(rep.loop_jitter_s, 20e-6);
-  // Cycle budget of the control step. Issue target: ≤ 4000 cycles, not met; measured 5025 mean /
-  // 5483 max with this design's six-decimal gains (general two-row law; 4771 / 5176 with exactly
-  // proportional rows, docs/PERFORMANCE.md) — this guards against regressions.
-  EXPECT_LT(rep.cycles_per_step_mean, 5300.0);
-  EXPECT_LT(rep.cycles_per_step_max, 5800.0);
+  // Cycle budget of the control step: the issue's target, ≤ 4000 cycles (250 µs at 16 MHz), for
+  // every step, not only on average. Measured on this scenario (general two-row law: this
+  // design's six-decimal gains are not proportional to 1e-6) 3498 mean / 3885 max with the table
+  // arctangent (docs/PERFORMANCE.md; 5025 / 5483 before). simavr counts cycles
+  // deterministically, so the margin is the code's, not the machine's.
+  EXPECT_LE(rep.cycles_per_step_mean, 4000.0);
+  EXPECT_LE(rep.cycles_per_step_max, 4000.0);
   EXPECT_LE(rep.flash_bytes, 16u * 1024u);
   EXPECT_LE(rep.ram_bytes, 1024u);
   // The ESC widths the modelled ESC measured are the law's 0.5 µs ticks inside the limits.

@@ -93,13 +93,16 @@ Json timing_json(const firmware::FirmwareDesign& d) {
 }
 
 #ifdef QUADLAB_HAVE_PIL
-std::string response_table(const firmware::LoopResponse& pil, const firmware::LoopResponse& sil) {
-  std::string s = "time_s\treference_deg\tpwm4_us\tpwm2_us\trate_deg_s\tangle_est_deg\tangle_deg\tsil_angle_deg\n";
+// One row per logged step; step_cycles is the D8 time of the step that printed the row.
+std::string response_table(const firmware::LoopResponse& pil, const firmware::LoopResponse& sil,
+                           const std::vector<std::uint64_t>& step_cycles) {
+  std::string s = "time_s\treference_deg\tpwm4_us\tpwm2_us\trate_deg_s\tangle_est_deg\tangle_deg\tsil_angle_deg\tstep_cycles\n";
   for (std::size_t i = 0; i < pil.size(); ++i) {
-    s += fmt::format("{:.4f}\t{:.4f}\t{:.3f}\t{:.3f}\t{:.4f}\t{:.4f}\t{:.6f}\t{}\n", pil.time_s[i],
+    s += fmt::format("{:.4f}\t{:.4f}\t{:.3f}\t{:.3f}\t{:.4f}\t{:.4f}\t{:.6f}\t{}\t{}\n", pil.time_s[i],
                      pil.reference_deg[i], pil.pwm4_us[i], pil.pwm2_us[i], pil.rate_deg_s[i],
                      pil.angle_est_deg[i], pil.angle_deg[i],
-                     i < sil.size() ? fmt::format("{:.6f}", sil.angle_deg[i]) : std::string("nan"));
+                     i < sil.size() ? fmt::format("{:.6f}", sil.angle_deg[i]) : std::string("nan"),
+                     i < step_cycles.size() ? std::to_string(step_cycles[i]) : std::string("nan"));
   }
   return s;
 }
@@ -167,7 +170,7 @@ void register_firmware(CLI::App& app, GlobalOptions&) {
     const auto log_path = (dir / "pil_serial.log").string();
     const auto resp_path = (dir / "pil_response.tsv").string();
     io::write_file_atomic(log_path, run.serial_log);
-    io::write_file_atomic(resp_path, response_table(run.response, rep.sil));
+    io::write_file_atomic(resp_path, response_table(run.response, rep.sil, run.step_cycles));
     Json j{{"cycles_per_step_mean", rep.cycles_per_step_mean},
            {"cycles_per_step_max", rep.cycles_per_step_max},
            {"busy_cycles_max", rep.busy_cycles_max},

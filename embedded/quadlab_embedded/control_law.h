@@ -22,7 +22,8 @@
 // (gains scaled once by the power of two ticks_per_us: exact), the accelerometer angle needs one
 // square root, one division and a table arctangent in fixed point (mpu6050.h, fast_math.h) and
 // is weighted by 1 − α with one multiplication, the gyro scale 1/131 is folded into the gains,
-// and nothing is converted for the log inside the step. Integer work is written so that avr-gcc
+// the sample time is folded into the integral gains (the state is Σ(r − θ)), and nothing is
+// converted for the log inside the step. Integer work is written so that avr-gcc
 // needs no bit-by-bit shift loops (floor_ticks).
 #ifndef QUADLAB_EMBEDDED_CONTROL_LAW_H
 #define QUADLAB_EMBEDDED_CONTROL_LAW_H
@@ -81,13 +82,14 @@ class RigController {
     filter_.reset(params->filter_alpha, params->sample_time_s, 0.0f);
     schedule_.reset(&params->schedule, params->sample_time_s);
     step_ = 0;
-    integral_deg_s_ = 0.0f;
+    error_sum_deg_ = 0.0f;
     has_integrator_ = params->k_int_us_per_deg_s[0] != 0.0f || params->k_int_us_per_deg_s[1] != 0.0f;
     scale_ = params->ticks_per_us;
     for (uint8_t i = 0; i < 2; ++i) {
       k_angle_ticks_[i] = scale_ * params->k_angle_us_per_deg[i];
       k_rate_ticks_[i] = scale_ * params->k_rate_us_per_deg_s[i] * (1.0f / mpu6050::kGyroLsbPerDegS);
-      k_int_ticks_[i] = scale_ * params->k_int_us_per_deg_s[i];
+      // Ts folded into the integral gain: the state is Σ(r − θ) and z = Ts·Σ(r − θ).
+      k_int_ticks_[i] = scale_ * params->k_int_us_per_deg_s[i] * params->sample_time_s;
     }
     // Proportional rows (K_2· = ρ·K_1·, also for Ki): every design on this rig's single-column
     // input matrix has them (pole placement with the pseudo-inverse, LQR/LQI with diagonal R);
@@ -123,7 +125,6 @@ class RigController {
 
   /// One control step with the sample read at time k·Ts; advances k.
   void step(const mpu6050::RawSample& s, StepOutput* out) {
-    const ControllerParams& p = *p_;
     // The gyro scale 1/131 is folded into the filter's and the law's rate gains (reset()), so the
     // raw count is used directly; the rate in °/s is computed for the log only (rate_deg_s()).
     const float gyro = static_cast<float>(s.gyro[1]);
@@ -144,18 +145,18 @@ class RigController {
     // offset_ticks_ includes the +0.5 of rounding: rounded = u + 0.5, ticks = ⌊u + 0.5⌋ inside
     // the limits. With proportional gain rows (rank_one_) motor 2's feedback is ρ times motor 4's.
     float v4 = -(k_angle_ticks_[0] * angle + k_rate_ticks_[0] * gyro);
-    if (has_integrator_) v4 -= k_int_ticks_[0] * integral_deg_s_;
+    if (has_integrator_) v4 -= k_int_ticks_[0] * error_sum_deg_;
     float v2;
     if (rank_one_) {
       v2 = ratio_ * v4;
     } else {
       v2 = -(k_angle_ticks_[1] * angle + k_rate_ticks_[1] * gyro);
-      if (has_integrator_) v2 -= k_int_ticks_[1] * integral_deg_s_;
+      if (has_integrator_) v2 -= k_int_ticks_[1] * error_sum_deg_;
     }
     const bool sat4 = clamp_output(0, offset_ticks_[0] + v4, out);
     const bool sat2 = clamp_output(1, offset_ticks_[1] + v2, out);
     const bool saturated = sat4 || sat2;
-    if (has_integrator_ && !saturated) integral_deg_s_ += p.sample_time_s * (r - angle);
+    if (has_integrator_ && !saturated) error_sum_deg_ += r - angle;
     out->step = step_;
     out->reference_deg = r;
     out->gyro_raw = s.gyro[1];
@@ -166,7 +167,8 @@ class RigController {
 
   uint32_t step_index() const { return step_; }
   float angle_deg() const { return filter_.angle_deg(); }
-  float integral_deg_s() const { return integral_deg_s_; }
+  /// z = Ts·Σ(r − θ) [°·s] (the law keeps the sum and has Ts in its integral gains).
+  float integral_deg_s() const { return p_->sample_time_s * error_sum_deg_; }
 
  private:
   // Clamps `rounded` (δ_i in ticks + 0.5) to the limits and writes motor i's outputs; returns
@@ -227,7 +229,7 @@ class RigController {
   int32_t max_rounded_bits_ = 0;
   uint16_t min_ticks_int_ = 0;  // ⌊limit + 0.5⌋ [ticks]
   uint16_t max_ticks_int_ = 0;
-  float integral_deg_s_ = 0.0f;
+  float error_sum_deg_ = 0.0f;  // Σ(r − θ) over the unsaturated steps [°]
   bool has_integrator_ = false;
   bool rank_one_ = false;  // motor 2's feedback = ratio_ × motor 4's
   float ratio_ = 0.0f;

@@ -76,7 +76,7 @@ TEST(Pil, TimingAndBudgets) {
   EXPECT_LT(rep.loop_jitter_s, 20e-6);
   // Cycle budget of the control step: the target, ≤ 4000 cycles (250 µs at 16 MHz), for
   // every step, not only on average. Measured on this scenario (general two-row law: this
-  // design's six-decimal gains are not proportional to 1e-6) 3498 mean / 3885 max with the table
+  // design's six-decimal gains are not proportional to 1e-6) 3490 mean / 3870 max with the table
   // arctangent (docs/PERFORMANCE.md; 5025 / 5483 before). simavr counts cycles
   // deterministically, so the margin is the code's, not the machine's.
   EXPECT_LE(rep.cycles_per_step_mean, 4000.0);

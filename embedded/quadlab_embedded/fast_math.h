@@ -1,8 +1,8 @@
-// quadlab embedded code: a fast arctangent in degrees.
+// quadlab embedded code: fast arctangents in degrees.
 //
-// avr-libc's atan2 costs about 2,850 cycles per call on the ATmega328P (atan 2,330); the
-// accelerometer angle here costs one float division, one square root, four multiplications and
-// three to five additions. Method:
+// avr-libc's atan2 costs about 2,850 cycles per call on the ATmega328P (atan 2,330). The general
+// float atan2_deg here costs one float division, four multiplications and three to five
+// additions. Method:
 //   1. Fold (y, x) into the first octant: a = |y|, b = |x|, swapped so that a ≤ b (the result is
 //      then 90° − ·, 180° − ·, and the sign of y is applied at the end).
 //   2. Pick a sector of the octant by comparing squares (for integer inputs exactly in integer

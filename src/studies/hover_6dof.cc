@@ -15,6 +15,7 @@
 #include "quadlab/lti/response.h"
 #include "quadlab/lti/step_info.h"
 #include "quadlab/montecarlo/random.h"  // the portable noise generator (a leaf header: <random> only)
+#include "quadlab/studies/hover_6dof_guard_rails.h"
 #include "quadlab/sim/sampled_loop.h"
 
 namespace quadlab::studies {
@@ -649,14 +650,17 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
     }
 
     // Requirements (Table 3.1), for the thesis's loops and for the redesign.
+    // `saturated`: a rotor limit clipped the run's allocation (nonlinear rows; the guard rail
+    // saturation_in_linear_spec, hover_6dof_guard_rails.h, reads it).
     const auto req_row = [&](const std::string& design, const std::string& plant, const std::optional<lti::StepInfo>& si,
-                             const std::string& loop) {
+                             const std::string& loop, bool saturated = false) {
       Json row{{"design", design},
                {"channel", name},
                {"plant", plant},
                {"loop", loop},
                {"max_overshoot", s.max_overshoot_percent[ci]},
-               {"max_rise_time", s.max_rise_time_s[ci]}};
+               {"max_rise_time", s.max_rise_time_s[ci]},
+               {"saturated", saturated}};
       if (!si) {
         row["diverged"] = true;
         row["overshoot"] = nullptr;
@@ -692,22 +696,22 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
       const auto [trun, ty] = nl_run(c, Shape::kStep, amp, s.step_duration_s, PlantKind::kNonlinear, &thesis_gains);
       std::optional<lti::StepInfo> ts;
       if (trun.finite && ty.cwiseAbs().maxCoeff() < 10.0) ts = lti::step_info(trun.t, ty, dso);
-      req_row("thesis", "nonlinear", ts, "thesis loops in cascade");
+      req_row("thesis", "nonlinear", ts, "thesis loops in cascade", trun.saturated);
     } else {
-      req_row("thesis", "nonlinear", nl_step, "thesis single loop");
+      req_row("thesis", "nonlinear", nl_step, "thesis single loop", nrun.saturated);
     }
     if (c == Channel::kZ) {
       req_row("redesigned", "linear", lti::step_info(alt_re.closed_loop, 0, 0), "redesigned altitude loop");
       const auto [zrun, zy] = nl_run(c, Shape::kStep, amp, s.step_duration_s, PlantKind::kNonlinear, &cascade_gains);
       std::optional<lti::StepInfo> zs;
       if (zrun.finite) zs = lti::step_info(zrun.t, zy, dso);
-      req_row("redesigned", "nonlinear", zs, "redesigned altitude loop");
+      req_row("redesigned", "nonlinear", zs, "redesigned altitude loop", zrun.saturated);
     } else if (xy_channel) {
       req_row("redesigned", "linear", cascade_step[c == Channel::kX ? 0 : 1], "redesigned cascade");
-      req_row("redesigned", "nonlinear", nl_step, "redesigned cascade");
+      req_row("redesigned", "nonlinear", nl_step, "redesigned cascade", nrun.saturated);
     } else {
       req_row("redesigned", "linear", lin_step, "thesis attitude loop (unchanged)");
-      req_row("redesigned", "nonlinear", nl_step, "thesis attitude loop (unchanged)");
+      req_row("redesigned", "nonlinear", nl_step, "thesis attitude loop (unchanged)", nrun.saturated);
     }
 
     // Ramp: linear single loop by lsim on a uniform grid; lag t − y(t).
@@ -931,6 +935,7 @@ StudyOutput run_hover_6dof(const io::ConfigNode& root) {
   sweep(Channel::kPhi, s.validity_angles_rad, "rad");
   sweep(Channel::kX, s.validity_positions_m, "m");
   R["validity"] = validity;
+  add_hover_6dof_warnings(root, out);  // numerical guard rails (issue 9) into results.json
   add_hover_6dof_report(root, D, out);
   return out;
 }

@@ -29,8 +29,9 @@ void add_hover_6dof_saturation_warnings(const io::Json& requirements, StudyWarni
 
 /// Puts `warnings` and `guard_rails_checked` into `out.results` (unless the run already did):
 /// check_hover_6dof_designs of the study in `root`, then add_hover_6dof_saturation_warnings over
-/// `out.results["requirements"]`. Called by add_hover_6dof_report before it renders, so that the
-/// report and results.json show the same warnings. Throws as load_hover_6dof and the designs.
+/// `out.results["requirements"]`. Called by run_hover_6dof before the report, and by
+/// add_hover_6dof_report for results that lack them, so that the report and results.json show the
+/// same warnings. Throws as load_hover_6dof and the designs.
 void add_hover_6dof_warnings(const io::ConfigNode& root, StudyOutput& out);
 
 }  // namespace quadlab::studies

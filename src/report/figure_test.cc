@@ -1,5 +1,6 @@
 #include "quadlab/report/figure.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "quadlab/core/error.h"
+#include "quadlab/lti/step_info.h"
 #include "quadlab/report/plots.h"
 #include "report/figure_check.h"
 #include "report/xml_check.h"
@@ -213,6 +215,46 @@ TEST(Figure, StepResponseWithMetricMarkersRenders) {
   EXPECT_EQ(names[2].name, "rise 10–90 % 0.1592 s");
   EXPECT_EQ(names[3].name, "settling (2 %) 0.2461 s");
   EXPECT_EQ(names[4].name, "peak 1.01 at 0.3454 s, overshoot 1 %");
+}
+
+// The legend's overshoot follows lti::step_info's convention, 100·max(0, s·(peak − yf))/|Δ|: a
+// response that stays below its final value (the hover study's φ, θ steps peak at 0.99622) has
+// 0 % overshoot, not −0.378 %; a negative step that goes beyond its final value has a positive one.
+TEST(Figure, StepMarkersOvershootIsStepInfosOvershoot) {
+  const auto t = linspace(0.0, 3.0, 301);
+  struct Case {
+    double y0, yf;
+    std::vector<double> y;
+  };
+  std::vector<Case> cases(2);
+  cases[0] = {0.0, 1.0, {}};
+  for (double tk : t) cases[0].y.push_back(0.99622 * (1.0 - std::exp(-3.0 * tk)));  // never reaches 1
+  cases[1] = {1.0, 0.0, {}};
+  // Underdamped fall from 1 to 0 (ζ = 0.55): it dips below 0 by e^{−2π/3} ≈ 12 %.
+  for (double tk : t) cases[1].y.push_back(std::exp(-2.0 * tk) * (std::cos(3.0 * tk) + 2.0 / 3.0 * std::sin(3.0 * tk)));
+  const char* expected[2] = {"overshoot 0 %", nullptr};
+  for (int c = 0; c < 2; ++c) {
+    const Case& k = cases[c];
+    Eigen::Map<const Eigen::VectorXd> tv(t.data(), static_cast<Eigen::Index>(t.size()));
+    Eigen::Map<const Eigen::VectorXd> yv(k.y.data(), static_cast<Eigen::Index>(k.y.size()));
+    lti::DataStepInfoOptions o;
+    o.y_initial = k.y0;
+    o.y_final = k.yf;
+    o.step_time_s = 0.0;
+    const lti::StepInfo si = lti::step_info(tv, yv, o);
+    ASSERT_TRUE(si.peak && si.peak_time_s && si.overshoot_percent);
+    StepMarkers m;
+    m.initial_value = k.y0;
+    m.final_value = k.yf;
+    m.peak_s = si.peak_time_s;
+    m.peak_value = k.y0 + (k.yf > k.y0 ? 1.0 : -1.0) * *si.peak;  // y at the peak
+    const Subplot sp = step_subplot(t, k.y, m, "response", "y");
+    const std::string legend = sp.series.back().name;
+    EXPECT_NE(legend.find(fmt::format("overshoot {:.3g} %", *si.overshoot_percent)), std::string::npos)
+        << legend << " vs step_info " << *si.overshoot_percent;
+    if (expected[c]) EXPECT_NE(legend.find(expected[c]), std::string::npos) << legend;
+    if (c == 1) EXPECT_GT(*si.overshoot_percent, 1.0) << legend;  // the negative step does overshoot
+  }
 }
 
 TEST(Figure, Trajectory3DWithReferenceRenders) {

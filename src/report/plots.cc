@@ -232,7 +232,11 @@ Subplot step_subplot(const std::vector<double>& t_s, const std::vector<double>& 
     peak.marker = Marker::kDiamond;
     peak.marker_size = 1.5;
     peak.color = color_cycle()[6];
-    const double mp = step != 0.0 ? 100.0 * (*m.peak_value - m.final_value) / step : 0.0;
+    // lti::step_info's Overshoot: 100·max(0, s·(peak − yf))/|Δ|, s = sign(Δ) — a response that
+    // stays below its final value has 0 % overshoot, not a negative one.
+    const double mp = step != 0.0 ? 100.0 * std::max(0.0, (step > 0 ? 1.0 : -1.0) * (*m.peak_value - m.final_value)) /
+                                        std::abs(step)
+                                  : 0.0;
     peak.name = fmt::format("peak {} at {:.4g} s, overshoot {:.3g} %", with_unit(*m.peak_value, unit),
                             *m.peak_s, mp);
     peak.x = {*m.peak_s};

@@ -66,6 +66,12 @@ Figure response_figure(const std::string& title, const std::vector<HoverReportDa
   f.columns = rs.size() > 1 ? 2 : 1;
   f.width_px = rs.size() > 1 ? 1200 : 900;
   for (const auto& r : rs) {
+    // x, y: the linear curve is the thesis's XY loop alone with ideal attitude (φ, θ equal their
+    // references at once); the nonlinear one flies the redesigned cascade, the attitude loop
+    // inside. They differ by controller and by the inner loop, not only by the plant.
+    const bool xy = r.channel == "x" || r.channel == "y";
+    const std::string lin_name = xy ? "thesis XY loop, ideal attitude (linear)" : "linear loop";
+    const std::string nl_name = xy ? "redesigned cascade, attitude loop inside (nonlinear plant)" : "nonlinear plant";
     Subplot sp;
     if (step_markers && !r.t_s.empty()) {
       report::StepMarkers mk;
@@ -77,15 +83,15 @@ Figure response_figure(const std::string& title, const std::vector<HoverReportDa
         mk.peak_value = si.peak;
       }
       mk.settling_s = si.settling_time_s;
-      sp = report::step_subplot(r.t_s, r.linear, mk, "linear loop", symbol(r.channel) + " / " + what + " [-]", "",
+      sp = report::step_subplot(r.t_s, r.linear, mk, lin_name, symbol(r.channel) + " / " + what + " [-]", "",
                                 symbol(r.channel));
     } else {
       std::vector<double> rv;
       for (double t : r.t_s) rv.push_back(ref(t));
-      sp = report::time_subplot(r.t_s, {{"linear loop", r.linear}, {"reference", rv, SeriesStyle::kDotted, "#000000"}},
+      sp = report::time_subplot(r.t_s, {{lin_name, r.linear}, {"reference", rv, SeriesStyle::kDotted, "#000000"}},
                                 symbol(r.channel) + " / " + what + " [-]", symbol(r.channel));
     }
-    if (!r.nonlinear.empty()) sp.series.emplace_back("nonlinear plant", r.nl_t_s, r.nonlinear, SeriesStyle::kDashed, "#D95319");
+    if (!r.nonlinear.empty()) sp.series.emplace_back(nl_name, r.nl_t_s, r.nonlinear, SeriesStyle::kDashed, "#D95319");
     f.subplots.push_back(std::move(sp));
   }
   return f;
@@ -109,9 +115,11 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
     render(response_figure("Unit-step responses (normalized by the step size)", d.steps, [](double) { return 1.0; },
                            "step", true),
            "step_responses",
-           "Step responses per channel: the linear single loop (Table 4.2 metrics; markers from its step "
-           "information) and the nonlinear plant (dashed; x, y through the designed cascade), both divided "
-           "by the step size.");
+           "Step responses per channel, divided by the step size: the linear single loop (Table 4.2 metrics; "
+           "markers and overshoot from its step information) and the nonlinear plant (dashed). For x and y the "
+           "two curves are different loops: the linear one is the thesis's XY loop alone with ideal attitude "
+           "(φ, θ follow their references instantly), the nonlinear one the redesigned cascade with the attitude "
+           "loop inside (the thesis's loops diverge in cascade).");
 
   {
     Figure f;
@@ -140,12 +148,16 @@ void add_hover_6dof_report(const io::ConfigNode& root, const HoverReportData& d,
   if (!d.ramps.empty())
     render(response_figure("Ramp responses (normalized by the slope)", d.ramps, [](double t) { return t; }, "slope",
                            false),
-           "ramp_responses", "Ramp responses: linear loop, nonlinear plant (dashed), the ramp (dotted).");
+           "ramp_responses", "Ramp responses: linear loop, nonlinear plant (dashed), the ramp (dotted). x, y: the "
+                             "linear curve is the thesis's XY loop with ideal attitude, the nonlinear one the "
+                             "redesigned cascade with the attitude loop inside.");
   if (!d.sines.empty()) {
     const double w = d.sine_omega_rad_s;
     render(response_figure(fmt::format("Sine responses, ω = {:g} rad/s (normalized by the amplitude)", w), d.sines,
                            [w](double t) { return std::sin(w * t); }, "amplitude", false),
-           "sine_responses", "Sine responses: linear loop, nonlinear plant (dashed), the reference (dotted).");
+           "sine_responses", "Sine responses: linear loop, nonlinear plant (dashed), the reference (dotted). x, y: "
+                             "the linear curve is the thesis's XY loop with ideal attitude, the nonlinear one the "
+                             "redesigned cascade with the attitude loop inside.");
   }
 
   {

@@ -397,6 +397,14 @@ TEST(Hover6dof, ShortStudyRunsAndReportsTheIssueKeys) {
     EXPECT_FALSE(content.empty()) << name;
     if (name.rfind("trajectories/", 0) == 0) ++n_traces;
     if (name.rfind("figures/", 0) == 0) ++n_figures;
+    if (name == "figures/step_responses.svg") {
+      // φ, θ never exceed the reference: the legend says 0 % (step_info's max(0, ·)), never a
+      // negative overshoot; x, y name the two different loops they compare.
+      EXPECT_NE(content.find("overshoot 0 %"), std::string::npos);
+      EXPECT_EQ(content.find("overshoot -"), std::string::npos);
+      EXPECT_NE(content.find("thesis XY loop, ideal attitude (linear)"), std::string::npos);
+      EXPECT_NE(content.find("redesigned cascade, attitude loop inside (nonlinear plant)"), std::string::npos);
+    }
     if (name == "report.html") {
       ++n_reports;
       EXPECT_NE(content.find("<svg"), std::string::npos);

@@ -47,6 +47,24 @@ TEST(Registry, CheckStudyValidatesBothBundledStudies) {
   EXPECT_TRUE(hover.seeds.empty());
 }
 
+TEST(Registry, CheckWithDesignsAddsTheDesignTimeGuardRails) {
+  const std::string src = QUADLAB_SOURCE_DIR;
+  for (const char* f : {"/examples/rig-1dof/study.yaml", "/examples/hover-6dof/study.yaml"}) {
+    SCOPED_TRACE(f);
+    const StudyCheck plain = check_study_file(src + f);
+    const StudyCheck full = check_study_file_with_designs(src + f);
+    // check_study_file stops before the designs (what `run` validates first, and the fuzzer).
+    EXPECT_TRUE(plain.warnings.empty());
+    EXPECT_TRUE(plain.guard_rails_checked.empty());
+    EXPECT_EQ(full.study, plain.study);
+    EXPECT_EQ(full.data_files, plain.data_files);
+    EXPECT_EQ(full.seeds, plain.seeds);
+    EXPECT_GE(full.guard_rails_checked.size(), 10u);
+    EXPECT_FALSE(full.warnings.empty());  // both bundled studies have known design warnings
+    for (const auto& w : full.warnings) EXPECT_TRUE(w.at("scenario").is_null()) << w;  // design-time only
+  }
+}
+
 TEST(Registry, CheckStudyRejectsAMissingOrUnknownStudyKey) {
   const auto no_key = io::ConfigNode::load_string("title: x\n", "s.yaml");
   EXPECT_THROW(check_study(no_key), InputError);

@@ -64,7 +64,8 @@ void register_montecarlo(CLI::App& app, GlobalOptions&) {
   auto* mc_cmd = app.add_subcommand(
       "montecarlo",
       "Monte Carlo robustness campaign of a hover-6dof study file with an uncertainty: section: the controller is "
-      "designed once on the nominal model, every run perturbs the plant and simulates the scenarios. Writes "
+      "designed once on the nominal model (the study's redesign, or the thesis's loops with uncertainty.design: "
+      "thesis), every run perturbs the plant and simulates the scenarios. Writes "
       "DIR/results.json (distributions, fraction stable, worst case), DIR/runs.json and DIR/figures/; with --shard "
       "K/N only DIR/shard-K-of-N.json (combine with `quadlab montecarlo merge`). Results are identical for any "
       "--threads and for shards + merge.");
@@ -105,7 +106,8 @@ void register_montecarlo(CLI::App& app, GlobalOptions&) {
     const double run_s = std::chrono::duration<double>(t2 - t1).count();
 
     Json files = Json::array();
-    Json out{{"study", def.id.study}, {"out", out_dir}, {"runs", n}, {"seed", seed}, {"threads", t}};
+    Json out{{"study", def.id.study}, {"design", def.controller.value("design", "")}, {"out", out_dir},
+             {"runs", n}, {"seed", seed}, {"threads", t}};
     if (sharded) {
       const std::string name = fmt::format("shard-{}-of-{}.json", shard.index, shard.count);
       io::write_file_atomic(fs::path(out_dir) / name, mc::shard_to_json(def, shard, records).dump() + "\n");

@@ -1,7 +1,8 @@
 # Monte Carlo robustness campaign of the hover-6dof study (thesis 001): the study file of
 # examples/hover-6dof/study.yaml with an uncertainty: section (at the end; docs/montecarlo.md).
 # Run:  quadlab montecarlo examples/montecarlo/hover-6dof-campaign.yaml --runs 200 --seed 1 --out out/montecarlo
-# The controller is designed once on the nominal vehicle below; every run perturbs the plant.
+# The controller is designed once on the nominal vehicle below (the redesign: section's loops,
+# uncertainty.design); every run perturbs the plant.
 # Every other key is documented in docs/study-hover-6dof.md. SI units unless the key says otherwise.
 study: hover-6dof
 description: Thesis 001 (Table 4.1 vehicle, the script's Bryson weights), z down (NED)

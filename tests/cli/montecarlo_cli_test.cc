@@ -42,6 +42,7 @@ TEST(CliMontecarlo, ThreadCountDoesNotChangeTheResults) {
   const auto r2 = run_cli("montecarlo " + study + " --runs 6 --seed 5 --threads 2 --no-figures --out " + b);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(r1.json()["runs_simulated"], 6);
+  EXPECT_EQ(r1.json()["design"], "redesign");
   EXPECT_GT(r1.json()["runs_per_second"].get<double>(), 0.0);
   const std::string res = read_file(a + "/results.json");
   ASSERT_FALSE(res.empty());

@@ -111,13 +111,15 @@ TEST(Mpu6050, PitchFromGravityMatchesTheThesisFormula) {
       const auto s = sample_at(th, 0.0, lat);
       const double ax = s.accel[0], ay = s.accel[1], az = s.accel[2];
       const double exact = std::atan(-ax / std::sqrt(ay * ay + az * az)) * kDeg;
-      // fast atan2 bound (2e-5°) + float rounding of the √ argument (relative 6e-8 → 3e-6°)
-      EXPECT_NEAR(qe::mpu6050::accel_pitch_deg(s), exact, 3e-5) << th << " " << lat;
+      // table arctangent bound (8.3e-6°, src/firmware/atan_table_test.cc) + float rounding of the
+      // √ argument and the ratio (relative ≈ 1.2e-7 → ≈ 3e-6° at 25°): 2e-5 leaves margin.
+      EXPECT_NEAR(qe::mpu6050::accel_pitch_deg(s), exact, 2e-5) << th << " " << lat;
     }
   }
 }
 
-// The integer-input path (octant and sector chosen on exact squares) over every raw reading:
+// The integer-input path (exact integer squares, octant chosen on them, table arctangent) over raw
+// readings:
 // a dense sweep of the angle with and without lateral tilt and uniformly random int16 triples.
 TEST(Mpu6050, PitchFromRawCountsOnADenseGridAndRandomReadings) {
   double worst = 0.0;
@@ -137,8 +139,8 @@ TEST(Mpu6050, PitchFromRawCountsOnADenseGridAndRandomReadings) {
     for (auto& a : s.accel) a = static_cast<int16_t>(raw(rng));
     check(s);
   }
-  // fast atan2 bound (2e-5°) + float rounding of the √ argument (3e-6°)
-  EXPECT_LT(worst, 3e-5);
+  // table arctangent bound (8.3e-6°) + float rounding of the √ argument and ratio (≈ 3e-6°)
+  EXPECT_LT(worst, 2e-5);
   EXPECT_EQ(qe::mpu6050::accel_pitch_deg(qe::mpu6050::RawSample{}), 0.0f);
 }
 

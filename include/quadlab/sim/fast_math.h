@@ -17,6 +17,14 @@ namespace quadlab::sim {
 #define QUADLAB_SIM_VECTOR_TRIG 1
 #endif
 
+#ifndef QUADLAB_ALWAYS_INLINE  // the same definition as in models/quadrotor_6dof.h
+#if defined(__GNUC__)
+#define QUADLAB_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define QUADLAB_ALWAYS_INLINE inline
+#endif
+#endif
+
 /// Sets s = sin(x), c = cos(x) (see the file comment for accuracy).
 inline void sincos_fast(double x, double& s, double& c) {
   if (!(std::abs(x) < 1e5)) {
@@ -89,11 +97,11 @@ inline void sincos_fast(double x, double& s, double& c) {
 /// IEEE operations, lane-wise; tested in sim/fast_math_test.cc). For independent arguments, e.g.
 /// the Euler angles of several RK4 stages at once: one polynomial evaluation serves every lane.
 /// When every lane has |x| ≤ π/4 (attitude angles) the reduction is skipped; lanes with |x| ≥ 1e5
-/// or NaN/Inf fall back to std::sin/std::cos as sincos_fast does.
+/// or NaN/Inf fall back to the standard library's sin and cos, as sincos_fast does.
 /// Always inlined, so that a caller compiled for a wider instruction set (target attribute) gets
 /// its vector registers.
 template <class VD>
-__attribute__((always_inline)) inline void sincos_fast_lanes(const VD& x, VD& s, VD& c) {
+QUADLAB_ALWAYS_INLINE void sincos_fast_lanes(const VD& x, VD& s, VD& c) {
   using VI = decltype(x < x);
   constexpr int kN = sizeof(VD) / sizeof(double);
   constexpr double kPiOver4 = 7.85398163397448278999e-01;

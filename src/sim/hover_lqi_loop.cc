@@ -195,8 +195,9 @@ QUADLAB_ALWAYS_INLINE LoopState run_small_angle(const StepConstants& constants, 
 }
 
 // The loop compiled twice: for the x86-64 baseline (SSE2: each 4-lane vector is two registers) and,
-// chosen at run time, for AVX2 (one register, three-operand instructions). No FMA in either, so
-// both round identically (tested).
+// chosen at run time, for AVX2 (one register, three-operand instructions). No FMA in either (the
+// project builds without -march; a build with -mfma could contract multiply-adds differently on the
+// two paths), so both round identically (tested).
 LoopState run_small_angle_baseline(const StepConstants& c, const LoopState& s0, long first_step, long steps) {
   return run_small_angle(c, s0, first_step, steps);
 }

@@ -1,10 +1,10 @@
-// Reproducible random numbers (montecarlo/random.h).
-#include "quadlab/montecarlo/random.h"
+// Reproducible random numbers (core/random.h).
+#include "quadlab/core/random.h"
 
 #include <cmath>
 #include <limits>
 
-namespace quadlab::montecarlo {
+namespace quadlab {
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
@@ -57,4 +57,4 @@ double Rng::normal() {
   return u * f;
 }
 
-}  // namespace quadlab::montecarlo
+}  // namespace quadlab

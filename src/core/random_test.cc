@@ -1,12 +1,12 @@
-// Tests of the reproducible random numbers (montecarlo/random.h).
-#include "quadlab/montecarlo/random.h"
+// Tests of the reproducible random numbers (core/random.h).
+#include "quadlab/core/random.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-namespace quadlab::montecarlo {
+namespace quadlab {
 namespace {
 
 TEST(McRandom, SplitMix64MatchesTheReferenceSequence) {
@@ -117,4 +117,4 @@ TEST(McRandom, SameSeedSameSequence) {
 }
 
 }  // namespace
-}  // namespace quadlab::montecarlo
+}  // namespace quadlab

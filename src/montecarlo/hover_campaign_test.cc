@@ -25,13 +25,6 @@ std::string bundled_study() {
   return s.substr(0, p + 1);
 }
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  if (p == std::string::npos) ADD_FAILURE() << "missing " << from;
-  else s.replace(p, from.size(), to);
-  return s;
-}
-
 HoverCampaign campaign(const std::string& section, const std::string& study = bundled_study()) {
   return make_hover_campaign(io::ConfigNode::load_string(study + "\nuncertainty:\n" + section, "campaign.yaml"));
 }

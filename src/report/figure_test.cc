@@ -252,8 +252,12 @@ TEST(Figure, StepMarkersOvershootIsStepInfosOvershoot) {
     const std::string legend = sp.series.back().name;
     EXPECT_NE(legend.find(fmt::format("overshoot {:.3g} %", *si.overshoot_percent)), std::string::npos)
         << legend << " vs step_info " << *si.overshoot_percent;
-    if (expected[c]) EXPECT_NE(legend.find(expected[c]), std::string::npos) << legend;
-    if (c == 1) EXPECT_GT(*si.overshoot_percent, 1.0) << legend;  // the negative step does overshoot
+    if (expected[c]) {
+      EXPECT_NE(legend.find(expected[c]), std::string::npos) << legend;
+    }
+    if (c == 1) {
+      EXPECT_GT(*si.overshoot_percent, 1.0) << legend;  // the negative step does overshoot
+    }
   }
 }
 

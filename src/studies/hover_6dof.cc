@@ -14,7 +14,7 @@
 #include "quadlab/lti/analysis.h"
 #include "quadlab/lti/response.h"
 #include "quadlab/lti/step_info.h"
-#include "quadlab/montecarlo/random.h"  // the portable noise generator (a leaf header: <random> only)
+#include "quadlab/core/random.h"
 #include "quadlab/studies/hover_6dof_guard_rails.h"
 #include "quadlab/sim/sampled_loop.h"
 
@@ -294,7 +294,7 @@ HoverRun simulate_hover_loop(const HoverLoopConfig& cfg, const std::function<Hov
   const std::array<double, 12> sigma = {sn.position_m,   sn.position_m,   sn.position_m, sn.velocity_m_s,
                                         sn.velocity_m_s, sn.velocity_m_s, sn.angle_rad,  sn.angle_rad,
                                         sn.angle_rad,    sn.rate_rad_s,   sn.rate_rad_s, sn.rate_rad_s};
-  montecarlo::Rng rng(cfg.noise_seed);
+  Rng rng(cfg.noise_seed);
   State6 noise = State6::Zero();
   const auto control = [&](double t, const SimState& s) {
     if (model.noisy) {

@@ -1,4 +1,5 @@
-// Reproducible random numbers for Monte Carlo campaigns (docs/montecarlo.md, "Determinism").
+// Reproducible random numbers (Monte Carlo campaigns, seeded sensor noise; docs/montecarlo.md,
+// "Determinism").
 //
 // Every run of a campaign draws from its own streams, derived from (campaign seed, run index,
 // stream number) by the SplitMix64 finaliser, so a run's numbers depend on nothing else: not on
@@ -17,7 +18,7 @@
 #include <cstdint>
 #include <random>
 
-namespace quadlab::montecarlo {
+namespace quadlab {
 
 /// The SplitMix64 finaliser of x + 0x9E3779B97F4A7C15 (Steele, Lea & Flood 2014): a bijection of
 /// 64-bit integers whose output bits each depend on every input bit.
@@ -52,4 +53,4 @@ class Rng {
   bool has_spare_ = false;
 };
 
-}  // namespace quadlab::montecarlo
+}  // namespace quadlab

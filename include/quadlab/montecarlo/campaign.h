@@ -3,7 +3,7 @@
 //
 // A campaign is identified by its study (name and FNV-1a hash of the study file's text), the hash
 // of its uncertainty section (canonical JSON), the seed and the number of runs. Run i's result
-// depends only on (campaign, i) (montecarlo/random.h), so any split of the runs over threads,
+// depends only on (campaign, i) (core/random.h), so any split of the runs over threads,
 // processes or machines gives the same records; summaries are computed from the records in
 // run-index order, so they are bit-identical too.
 #pragma once

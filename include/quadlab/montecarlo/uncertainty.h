@@ -26,7 +26,7 @@
 
 #include "quadlab/io/config.h"
 #include "quadlab/io/json.h"
-#include "quadlab/montecarlo/random.h"
+#include "quadlab/core/random.h"
 #include "quadlab/montecarlo/statistics.h"
 #include "quadlab/sim/references.h"
 #include "quadlab/studies/hover_6dof.h"

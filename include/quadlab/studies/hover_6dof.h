@@ -183,7 +183,7 @@ struct HoverLoopConfig {
   /// plant's own lag applies). nullopt: the plant is `params` with `motor_lag`.
   std::optional<HoverPlant> actual_plant;
   SensorNoise noise;             ///< measurement noise (none by default)
-  /// Seed of the noise generator (montecarlo::Rng, portable): a given seed gives the same noise
+  /// Seed of the noise generator (quadlab::Rng, core/random.h; portable): a given seed gives the same noise
   /// sequence on every run, thread and machine. The σ > 0 states draw one standard normal each per
   /// control step, in state order x y z vx vy vz φ θ ψ p q r.
   std::uint64_t noise_seed = 0;

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """Issue 8, "comparison in one run": the 6-DOF closed-loop workload (sim/hover_lqi_loop.h) in
-quadlab, in a numpy RK4 implementation and, where installed, in GNU Octave m-code; checks that all
-end in the same 16-state vector and prints the speed ratios.
+quadlab, in a numpy RK4 implementation and, where installed, in GNU Octave m-code and in
+python-control; checks that all end in the same 16-state vector and prints the speed ratios.
+python-control has no Debian 12 package and PyPI is not reachable from the project's machines, so
+its row (simulate_python_control) has not been run there; the script says so and goes on.
 
     /usr/bin/python3 bench/compare_sim6dof.py [--quadlab build/release/bin/quadlab]
                                               [--octave-steps N] [--no-octave] [--batch N]
+                                              [--python-control-steps N] [--no-python-control]
 
 With --batch N (default 64; 0 to skip) it also times `quadlab bench sim6dof --batch N` (the batch
 engine, N copies of the trajectory in SIMD lanes) and reports its trajectory-steps/s against numpy.
@@ -61,38 +64,62 @@ def lqr_gain():
     return np.linalg.solve(R, B.T @ S)
 
 
+U0 = np.array([M * G, 0.0, 0.0, 0.0])
+
+
+def derivative(tau, z, u):
+    """ṡ of the loop state (eq. 2.33 small-angle, z down, then ξ̇) at time tau under input u."""
+    x, y, zz, vx, vy, vz, ph, th, ps, p, q, r = z[:12]
+    cph, sph, cth, sth, cps, sps = np.cos(ph), np.sin(ph), np.cos(th), np.sin(th), np.cos(ps), np.sin(ps)
+    T = u[0] / M
+    return np.array([
+        vx, vy, vz,
+        -(cph * sth * cps + sph * sps) * T,
+        -(cph * sth * sps - sph * cps) * T,
+        G - cph * cth * T,
+        p, q, r,
+        (-q * r * (IZZ - IYY) - q * JR * OMEGA + u[1]) / IXX,
+        (-p * r * (IXX - IZZ) + p * JR * OMEGA + u[2]) / IYY,
+        (-p * q * (IYY - IXX) + u[3]) / IZZ,
+        x - np.sin(0.1 * tau), y - np.cos(0.1 * tau), zz + 0.3 * tau, ps,
+    ])
+
+
+def loop_step(K, t, s):
+    """One closed-loop step from (t, s): control from the state and helix at t, held over RK4."""
+    ref = np.zeros(16)
+    ref[0], ref[1], ref[2] = np.sin(0.1 * t), np.cos(0.1 * t), -0.3 * t
+    ref[3], ref[4], ref[5] = 0.1 * np.cos(0.1 * t), -0.1 * np.sin(0.1 * t), -0.3
+    u = U0 - K @ (s - ref)
+    k1 = derivative(t, s, u)
+    k2 = derivative(t + DT / 2, s + DT / 2 * k1, u)
+    k3 = derivative(t + DT / 2, s + DT / 2 * k2, u)
+    k4 = derivative(t + DT, s + DT * k3, u)
+    return s + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
 def simulate_numpy(K, steps):
     s = np.zeros(16)
-    u0 = np.array([M * G, 0.0, 0.0, 0.0])
-
-    def f(tau, z, u):
-        x, y, zz, vx, vy, vz, ph, th, ps, p, q, r = z[:12]
-        cph, sph, cth, sth, cps, sps = np.cos(ph), np.sin(ph), np.cos(th), np.sin(th), np.cos(ps), np.sin(ps)
-        T = u[0] / M
-        return np.array([
-            vx, vy, vz,
-            -(cph * sth * cps + sph * sps) * T,
-            -(cph * sth * sps - sph * cps) * T,
-            G - cph * cth * T,
-            p, q, r,
-            (-q * r * (IZZ - IYY) - q * JR * OMEGA + u[1]) / IXX,
-            (-p * r * (IXX - IZZ) + p * JR * OMEGA + u[2]) / IYY,
-            (-p * q * (IYY - IXX) + u[3]) / IZZ,
-            x - np.sin(0.1 * tau), y - np.cos(0.1 * tau), zz + 0.3 * tau, ps,
-        ])
-
     for k in range(steps):
-        t = k * DT
-        ref = np.zeros(16)
-        ref[0], ref[1], ref[2] = np.sin(0.1 * t), np.cos(0.1 * t), -0.3 * t
-        ref[3], ref[4], ref[5] = 0.1 * np.cos(0.1 * t), -0.1 * np.sin(0.1 * t), -0.3
-        u = u0 - K @ (s - ref)
-        k1 = f(t, s, u)
-        k2 = f(t + DT / 2, s + DT / 2 * k1, u)
-        k3 = f(t + DT / 2, s + DT / 2 * k2, u)
-        k4 = f(t + DT, s + DT * k3, u)
-        s = s + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        s = loop_step(K, k * DT, s)
     return s
+
+
+def simulate_python_control(control, steps):
+    """The same loop in python-control, where installed: K from control.lqr, the closed loop as a
+    discrete-time NonlinearIOSystem (dt = 1 ms, its update is one held-input RK4 step) run by
+    control.input_output_response. Returns (steps/s, final state, max |K − K_scipy|)."""
+    A, B = augmented_model()
+    K, _, _ = control.lqr(A, B, np.eye(16), np.eye(4))
+    K = np.asarray(K)
+    sys_cl = control.NonlinearIOSystem(lambda t, x, u, params: loop_step(K, t, x), None,
+                                       inputs=1, outputs=16, states=16, dt=DT)
+    T = np.arange(steps + 1) * DT
+    t0 = time.perf_counter()
+    res = control.input_output_response(sys_cl, T, np.zeros((1, steps + 1)), np.zeros(16))
+    sps = steps / (time.perf_counter() - t0)
+    states = np.asarray(res.states if hasattr(res, "states") else res[2])
+    return sps, states[:, -1], float(np.max(np.abs(K - lqr_gain())))
 
 
 OCTAVE_CODE = r"""
@@ -149,6 +176,8 @@ def main():
     ap.add_argument("--quadlab", default=os.path.join(here, "..", "build", "release", "bin", "quadlab"))
     ap.add_argument("--octave-steps", type=int, default=5000)
     ap.add_argument("--no-octave", action="store_true")
+    ap.add_argument("--python-control-steps", type=int, default=2000)
+    ap.add_argument("--no-python-control", action="store_true")
     ap.add_argument("--batch", type=int, default=64)
     args = ap.parse_args()
 
@@ -179,6 +208,18 @@ def main():
         o_sps, o_state = float(out[0]), np.array([float(v) for v in out[1:17]])
         _, q_state_n = run_quadlab(args.quadlab, n)
         rows.append((f"Octave m-code ({n} steps)", o_sps, np.max(np.abs(o_state - q_state_n))))
+
+    try:
+        import control  # python-control: not packaged in Debian 12; used when installed
+    except ImportError:
+        control = None
+        print("python-control: not installed (no Debian 12 package), no python-control row")
+    if control is not None and not args.no_python_control:
+        n = args.python_control_steps
+        p_sps, p_state, dK = simulate_python_control(control, n)
+        _, q_state_n = run_quadlab(args.quadlab, n)
+        print(f"python-control {control.__version__}: max |K − K_scipy| = {dK:.3g}")
+        rows.append((f"python-control ({n} steps)", p_sps, np.max(np.abs(p_state - q_state_n))))
 
     print(f"final state (quadlab, {STEPS} steps): " + " ".join(f"{v:.10g}" for v in q_state))
     print(f"{'implementation':28s} {'steps/s':>14s} {'quadlab ×':>10s} {'max |Δ state|':>14s}")

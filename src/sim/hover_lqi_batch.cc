@@ -1,8 +1,8 @@
 // The batch engine's closed-loop kernel (sim/hover_lqi_batch.h), also instantiated in scalar code
-// for one trajectory (detail::hover_lqi_run_single, the bitwise check of a batch lane). It is not
-// HoverLqiSimulator's loop: in scalar code this restructured step executes about 1,370
-// instructions per step against the stage-by-stage loop's 700 (callgrind), so the single engine
-// keeps its own loop (src/sim/hover_lqi_loop.cc); across SIMD lanes the restructure pays.
+// for one trajectory (detail::hover_lqi_run_single, the bitwise check of a batch lane; about 1,370
+// instructions per step in scalar code, callgrind). The single-trajectory engine
+// (src/sim/hover_lqi_loop.cc) restructures its step the same way but holds one trajectory's state
+// in 4-lane vectors across the axes instead (448 instructions per step).
 //
 // RK4 restructured for the small-angle model with the input held over the step: the rotational
 // subsystem (φ θ ψ p q r) does not depend on position or velocity, and the accelerations depend

@@ -18,8 +18,8 @@
 // batch size, on the SIMD width the CPU offers (SSE2, AVX2 or AVX-512 code is chosen at run time)
 // or on the thread that runs it. With an ideal actuator (g = 1, o = 0, τ = 0), the workload's
 // vehicle and the workload's ū and reference, trajectory i equals detail::hover_lqi_run_single
-// (the same kernel in scalar code) bit for bit, and HoverLqiSimulator::run (stage-by-stage RK4,
-// sums associated differently) to rounding: 2e-11 after 3,000 steps, 1e-10 tested
+// (the same kernel in scalar code) bit for bit, and HoverLqiSimulator::run (its own restructured
+// step, sums associated differently) to rounding: 2e-11 after 3,000 steps, 1e-10 tested
 // (sim/hover_lqi_batch_test.cc); both equal the plain reference to 1e-9.
 //
 // Kernel: for small-angle kinematics with the input held over the step the rotational subsystem

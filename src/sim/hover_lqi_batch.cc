@@ -51,57 +51,6 @@ constexpr int kLateral[10] = {kX, kY, kVx, kVy, kPhi, kTheta, kP, kQ, kXiX, kXiY
 constexpr int kAlt[3] = {kZ, kVz, kXiZ};
 constexpr int kYaw[3] = {kPsi, kR, kXiPsi};
 
-// sin and cos of every lane of x with exactly the IEEE operations of sincos_fast (fast_math.h):
-// each lane's result equals sincos_fast's bit for bit (tested).
-template <class VD>
-QUADLAB_ALWAYS_INLINE void sincos_lanes(const VD& x, VD& s, VD& c) {
-  using VI = decltype(x < x);
-  constexpr int kN = sizeof(VD) / sizeof(double);
-  constexpr double kPiOver4 = 7.85398163397448278999e-01;
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPio2_1 = 1.57079632673412561417e+00;
-  constexpr double kPio2_2 = 6.07710050630396597660e-11;
-  constexpr double kPio2_3 = 2.02226624879595063154e-21;
-  constexpr double kRound = 6755399441055744.0;
-  const VD zero = {};
-  const VI izero = {};
-  const VD ax = (VD)((VI)x & 0x7fffffffffffffffLL);
-  const VI small = ax <= kPiOver4;
-  const VD big = x * kTwoOverPi + kRound;
-  const VD kd = small ? zero : big - kRound;
-  const VD r = ((x - kd * kPio2_1) - kd * kPio2_2) - kd * kPio2_3;
-  const VI quadrant = small ? izero : ((VI)big & 3);
-  const VD z = r * r;
-  const VD z2 = z * z;
-  const VD z4 = z2 * z2;
-  const VD as = -1.66666666666666324348e-01 + z * 8.33333333332248946124e-03;
-  const VD bs = -1.98412698298579493134e-04 + z * 2.75573137070700676789e-06;
-  const VD cs = -2.50507602534068634195e-08 + z * 1.58969099521155010221e-10;
-  const VD ac = 4.16666666666666019037e-02 + z * -1.38888888888741095749e-03;
-  const VD bc = 2.48015872894767294178e-05 + z * -2.75573143513906633035e-07;
-  const VD cc = 2.08757232129817482790e-09 + z * -1.13596475577881948265e-11;
-  const VD ps = (r * z) * ((as + z2 * bs) + z4 * cs) + r;
-  const VD pc = z2 * ((ac + z2 * bc) + z4 * cc) + (1.0 - 0.5 * z);
-  const VI swap = (quadrant & 1) != 0;
-  const VI sneg = (quadrant & 2) != 0;
-  const VI cneg = ((quadrant ^ (quadrant >> 1)) & 1) != 0;
-  const VD s0 = swap ? pc : ps;
-  const VD c0 = swap ? ps : pc;
-  s = sneg ? -s0 : s0;
-  c = cneg ? -c0 : c0;
-  const VI ok = ax < 1e5;  // false for |x| ≥ 1e5 and NaN: libm, as sincos_fast does
-  bool all_ok = true;
-  for (int l = 0; l < kN; ++l) all_ok &= ok[l] != 0;
-  if (!all_ok) [[unlikely]] {
-    for (int l = 0; l < kN; ++l) {
-      if (ok[l] == 0) {
-        s[l] = std::sin(x[l]);
-        c[l] = std::cos(x[l]);
-      }
-    }
-  }
-}
-
 // Per-run constants shared by all lanes (scalars, broadcast by the vector arithmetic).
 struct Shared {
   double h, hh, h6, hsq6;       // h, h/2, h/6, h²/6
@@ -167,13 +116,13 @@ void set_vehicle_lane(Block<V>& b, int lane, const QuadrotorParams& P) {
 }
 
 // sin and cos of one stage angle: sincos_fast for one trajectory (its two SSE2 lanes hold sin and
-// cos), sincos_lanes for a SIMD block (each lane's result equals sincos_fast's).
+// cos), sincos_fast_lanes (fast_math.h) for a SIMD block (each lane's result equals sincos_fast's).
 template <class V>
 QUADLAB_ALWAYS_INLINE void stage_sincos(const V& x, V& s, V& c) {
   if constexpr (sizeof(V) == sizeof(double)) {
     sincos_fast(x, s, c);
   } else {
-    sincos_lanes(x, s, c);
+    sincos_fast_lanes(x, s, c);
   }
 }
 

@@ -178,16 +178,8 @@ std::vector<GuardRailWarning> check_riccati(const Eigen::Ref<const Matrix>& A,
                                             const Eigen::Ref<const Matrix>& N,
                                             const Eigen::Ref<const Matrix>& X,
                                             const GuardRailOptions& o) {
-  std::vector<GuardRailWarning> w;
   const double kappa = riccati_condition_estimate(A, B, Q, R, N, X);  // validates the arguments
-  const double res = care_residual(A, B, Q, R, N, X);
-  if (!(res <= o.max_riccati_residual)) {
-    w.push_back({GuardRailCode::kRiccatiIllConditioned,
-                 fmt::format("the Riccati solution is inaccurate: relative residual {:.3g} exceeds "
-                             "{:.3g}",
-                             res, o.max_riccati_residual),
-                 res, o.max_riccati_residual});
-  }
+  std::vector<GuardRailWarning> w = check_riccati_residual(care_residual(A, B, Q, R, N, X), o);
   if (!(kappa <= o.max_riccati_condition)) {
     w.push_back({GuardRailCode::kRiccatiIllConditioned,
                  fmt::format("the Riccati equation is ill-conditioned: condition estimate {:.3g} "

@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -51,6 +53,32 @@ CliResult run_cli(const std::string& args, const std::string& stdin_text) {
   r.err = read_file(err);
   std::filesystem::remove_all(dir);
   return r;
+}
+
+std::string edited(std::string text, const TextEdits& edits) {
+  for (const auto& [from, to] : edits) {
+    const auto p = text.find(from);
+    if (p == std::string::npos) {
+      ADD_FAILURE() << "test setup: '" << from << "' not found";
+    } else {
+      text.replace(p, from.size(), to);
+    }
+  }
+  return text;
+}
+
+const TextEdits& short_hover_study_edits() {
+  static const TextEdits edits = {
+      {"step_duration_s: 10", "step_duration_s: 5"},
+      {"ramp_duration_s: 20", "ramp_duration_s: 12"},
+      {"sine_periods: 20", "sine_periods: 6"},
+      {"channels: [phi, theta, psi, x, y, z]", "channels: [phi, x, z]"},
+      {"circle_duration_s: 120", "circle_duration_s: 1"},
+      {"helix_duration_s: 120", "helix_duration_s: 1"},
+      {"complex_helix_duration_s: 250", "complex_helix_duration_s: 1"},
+      {"angles_deg: [1, 5, 10, 20, 30, 45, 60]", "angles_deg: [10]"},
+      {"positions_m: [0.1, 0.5, 1, 2, 5, 10]", "positions_m: [1]"}};
+  return edits;
 }
 
 }  // namespace quadlab::testing

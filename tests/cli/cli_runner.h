@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace quadlab::testing {
 
@@ -28,5 +30,15 @@ void write_file(const std::string& path, const std::string& text);
 
 /// A fresh temporary directory for the current test.
 std::string temp_dir();
+
+/// Text replacements (from, to), each applied to the first occurrence.
+using TextEdits = std::vector<std::pair<std::string, std::string>>;
+
+/// `text` with every edit applied once; a `from` that is missing fails the current test.
+std::string edited(std::string text, const TextEdits& edits);
+
+/// Edits that shorten the bundled hover study (examples/hover-6dof/study.yaml) to a few seconds of
+/// CLI test time: shorter steps, ramps, sines and trajectories, three channels, one sweep point.
+const TextEdits& short_hover_study_edits();
 
 }  // namespace quadlab::testing

@@ -18,29 +18,14 @@ std::string bundled_study() {
   return ss.str();
 }
 
-// Writes the bundled study with `from` replaced by `to` (and short settings) into a temp dir.
-std::string variant(const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::string y = bundled_study();
-  for (const auto& [from, to] : edits) {
-    const auto p = y.find(from);
-    if (p == std::string::npos) ADD_FAILURE() << "missing " << from;
-    else y.replace(p, from.size(), to);
-  }
+// Writes the bundled study with `edits` applied into a temp dir.
+std::string variant(const TextEdits& edits) {
   const std::string path = temp_dir() + "/study.yaml";
-  std::ofstream(path) << y;
+  write_file(path, edited(bundled_study(), edits));
   return path;
 }
 
-const std::vector<std::pair<std::string, std::string>> kShort = {
-    {"step_duration_s: 10", "step_duration_s: 5"},
-    {"ramp_duration_s: 20", "ramp_duration_s: 12"},
-    {"sine_periods: 20", "sine_periods: 6"},
-    {"channels: [phi, theta, psi, x, y, z]", "channels: [phi, x, z]"},
-    {"circle_duration_s: 120", "circle_duration_s: 1"},
-    {"helix_duration_s: 120", "helix_duration_s: 1"},
-    {"complex_helix_duration_s: 250", "complex_helix_duration_s: 1"},
-    {"angles_deg: [1, 5, 10, 20, 30, 45, 60]", "angles_deg: [10]"},
-    {"positions_m: [0.1, 0.5, 1, 2, 5, 10]", "positions_m: [1]"}};
+const TextEdits& kShort = short_hover_study_edits();
 
 TEST(CliHover, RunsShortStudyAndWritesResults) {
   const std::string study = variant(kShort);

@@ -349,23 +349,11 @@ TEST(CliRobust, CheckReadsTheLogAndComputesTheDesigns) {
   }
 }
 
-// The bundled hover study, shortened as tests/cli/hover_cli_test.cc does, with `edits` applied.
+// The bundled hover study, shortened as in the hover CLI tests, with `edits` applied.
 std::string hover_study(const Edits& edits) {
-  std::string y = read_file(source_path("examples/hover-6dof/study.yaml"));
-  for (const auto& [a, b] : Edits{{"step_duration_s: 10", "step_duration_s: 5"},
-                                  {"ramp_duration_s: 20", "ramp_duration_s: 12"},
-                                  {"sine_periods: 20", "sine_periods: 6"},
-                                  {"channels: [phi, theta, psi, x, y, z]", "channels: [phi, x, z]"},
-                                  {"circle_duration_s: 120", "circle_duration_s: 1"},
-                                  {"helix_duration_s: 120", "helix_duration_s: 1"},
-                                  {"complex_helix_duration_s: 250", "complex_helix_duration_s: 1"},
-                                  {"angles_deg: [1, 5, 10, 20, 30, 45, 60]", "angles_deg: [10]"},
-                                  {"positions_m: [0.1, 0.5, 1, 2, 5, 10]", "positions_m: [1]"}}) {
-    replace_once(y, a, b);
-  }
-  for (const auto& [a, b] : edits) replace_once(y, a, b);
+  const std::string y = edited(read_file(source_path("examples/hover-6dof/study.yaml")), short_hover_study_edits());
   const std::string path = temp_dir() + "/study.yaml";
-  write_file(path, y);
+  write_file(path, edited(y, edits));
   return path;
 }
 

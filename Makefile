@@ -25,6 +25,7 @@ test: build
 #                        it is the slowest part of the suite (the same tests run in `make test`);
 #   install.downstream_* builds a downstream project without -fsanitize against the installed,
 #                        instrumented archive, which cannot link (packaging is checked by `make test`).
+# Leaks inside Debian's libsimavr (never freed by simavr itself) are suppressed: tests/sanitizers/lsan.supp.
 # The Python extension is not built with the preset (the interpreter would need libasan
 # preloaded), so python.* tests do not exist there.
 ASAN_DIR ?= build/asan
@@ -34,6 +35,7 @@ test-asan: deps
 	@cmake --preset asan -B $(ASAN_DIR) >/dev/null
 	@cmake --build $(ASAN_DIR) -j2
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest -j2 --timeout 900 --output-on-failure -E '$(ASAN_EXCLUDE)'
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -174,9 +175,33 @@ void quiet_logger(avr_t*, const int level, const char* format, va_list ap) {
   std::vfprintf(stderr, format, ap);
 }
 
+// simavr 1.6's avr_terminate frees the core's flash, RAM and I/O but not the core itself, which
+// avr_make_mcu_by_name allocated with one malloc (avr_core_allocate); the IRQ tables it keeps
+// internally are not reachable from its API (docs/robustness.md, LeakSanitizer suppressions).
 struct AvrDeleter {
   void operator()(avr_t* a) const {
-    if (a) avr_terminate(a);
+    if (a) {
+      avr_terminate(a);
+      std::free(a);
+    }
+  }
+};
+
+// elf_read_firmware mallocs the image, EEPROM, fuse and lock sections and one block per symbol;
+// the caller owns them. Destroyed after the core (declared before it), which may point at the
+// symbols while it runs.
+struct FirmwareDeleter {
+  void operator()(elf_firmware_t* fw) const {
+    if (!fw) return;
+    std::free(fw->flash);
+    std::free(fw->eeprom);
+    std::free(fw->fuse);
+    std::free(fw->lockbits);
+#if ELF_SYMBOLS
+    for (std::uint32_t i = 0; i < fw->symbolcount; ++i) std::free(fw->symbol[i]);
+    std::free(fw->symbol);
+#endif
+    delete fw;
   }
 };
 
@@ -235,7 +260,7 @@ PilResult run_pil(const std::string& elf_path, const firmware::FirmwareDesign& d
     throw InputError("pil: the duration and the plant step must be positive");
   }
   avr_global_logger_set(quiet_logger);
-  auto fw = std::make_unique<elf_firmware_t>();
+  std::unique_ptr<elf_firmware_t, FirmwareDeleter> fw(new elf_firmware_t);
   std::memset(fw.get(), 0, sizeof(elf_firmware_t));
   if (elf_read_firmware(elf_path.c_str(), fw.get()) != 0 || fw->flashsize == 0) {
     throw InputError(fmt::format("{}: not a readable AVR ELF file", elf_path));

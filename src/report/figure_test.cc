@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,24 @@
 
 namespace quadlab::report {
 namespace {
+
+// Number of <path> elements whose d attribute starts with a move and a line: "M<x>,<y> L".
+std::size_t count_data_paths(const std::string& svg) {
+  const auto number = [&](std::size_t& p) {
+    const std::size_t start = p;
+    while (p < svg.size() && (std::isdigit(static_cast<unsigned char>(svg[p])) || svg[p] == '.')) ++p;
+    return p > start;
+  };
+  std::size_t n = 0;
+  for (std::size_t pos = svg.find("<path"); pos != std::string::npos; pos = svg.find("<path", pos + 1)) {
+    const std::size_t end = svg.find('>', pos);
+    std::size_t p = svg.find(" d='M", pos);
+    if (p == std::string::npos || (end != std::string::npos && p > end)) continue;
+    p += 5;
+    if (number(p) && p < svg.size() && svg[p] == ',' && number(++p) && svg.compare(p, 2, " L") == 0) ++n;
+  }
+  return n;
+}
 
 namespace fs = std::filesystem;
 
@@ -103,9 +122,10 @@ void check_rendered(const Figure& fig, const RenderedFigure& r) {
   const auto groups = std::distance(std::sregex_iterator(svg.begin(), svg.end(), plot_group),
                                     std::sregex_iterator());
   EXPECT_EQ(static_cast<std::size_t>(groups), n_series) << r.svg;
-  // The plotted data are drawn as path elements with move/line commands.
-  const std::regex path_el("<path[^>]* d='M[0-9.]+,[0-9.]+ L");
-  EXPECT_GE(std::distance(std::sregex_iterator(svg.begin(), svg.end(), path_el), std::sregex_iterator()), 1);
+  // The plotted data are drawn as path elements with move/line commands (d='M x,y L ...). A plain
+  // scan, not std::regex: libstdc++'s regex recurses once per character of a [^>]* run, and a
+  // data path of thousands of points overflows the stack under AddressSanitizer.
+  EXPECT_GE(count_data_paths(svg), 1u) << r.svg;
   EXPECT_NE(svg.find("width=\"" + std::to_string(fig.width_px) + "\""), std::string::npos);
 
   const std::string png = slurp(r.png);

@@ -210,7 +210,8 @@ QUADLAB_ALWAYS_INLINE void step(const Shared& c, Block<V>& b, long k) {
   const double cstage[4] = {0.0, c.hh, c.hh, c.h};
   const double xr[3][4] = {{xr0, xrh, xrh, xrf}, {yr0, yrh, yrh, yrf}, {zr0, zrh, zrh, zrf}};
   V rate[3], drate[3], ang[3];
-  V sum_rate[3], sum_drate[3], sum_acc[3], sum_acc3[3], sum_xi[3], sum_psi;
+  V sum_rate[3], sum_drate[3], sum_acc[3], sum_acc3[3], sum_xi[3];
+  V sum_psi{};  // set at j = 0 (initialised only for -Wmaybe-uninitialized at -O1)
   V acc[3];
 #pragma GCC unroll 4
   for (int j = 0; j < 4; ++j) {

@@ -201,6 +201,14 @@ bool care_sign(const Matrix& H, Index n, Matrix& Y, int& iterations) {
   return Y.allFinite();
 }
 
+// The solution for a 0-state plant: X 0×0, K m×0.
+RiccatiSolution empty_solution(Index m) {
+  RiccatiSolution sol;
+  sol.X = Matrix(0, 0);
+  sol.K = Matrix(m, 0);
+  return sol;
+}
+
 }  // namespace
 
 RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
@@ -208,12 +216,8 @@ RiccatiSolution solve_care(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<c
                            const Eigen::Ref<const Matrix>& N, const RiccatiOptions& o) {
   const Reduced r = validate_and_reduce(A, B, Q, R, N, o);
   const Index n = A.rows();
+  if (n == 0) return empty_solution(B.cols());
   RiccatiSolution sol;
-  if (n == 0) {
-    sol.X = Matrix(0, 0);
-    sol.K = Matrix(B.cols(), 0);
-    return sol;
-  }
   // Scaling: with α = sqrt(‖Q̄‖/‖G‖), Y = X/α solves the CARE with G·α and Q̄/α.
   double alpha = 1.0;
   if (o.scale) {
@@ -303,12 +307,8 @@ RiccatiSolution solve_dare(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<c
                            const Eigen::Ref<const Matrix>& N, const RiccatiOptions& o) {
   const Reduced r = validate_and_reduce(A, B, Q, R, N, o);
   const Index n = A.rows();
+  if (n == 0) return empty_solution(B.cols());
   RiccatiSolution sol;
-  if (n == 0) {
-    sol.X = Matrix(0, 0);
-    sol.K = Matrix(B.cols(), 0);
-    return sol;
-  }
   // SDA: A₀ = Ā, G₀ = G, H₀ = Q̄;  Wₖ = I + GₖHₖ,
   //   Aₖ₊₁ = AₖWₖ⁻¹Aₖ,  Gₖ₊₁ = Gₖ + AₖWₖ⁻¹GₖAₖᵀ,  Hₖ₊₁ = Hₖ + AₖᵀHₖWₖ⁻¹Aₖ  →  Hₖ → X.
   Matrix Ak = r.Abar, Gk = r.G, Hk = r.Qbar;

@@ -17,20 +17,9 @@
 namespace quadlab::design {
 namespace {
 
+using testing::random_matrix;
+using testing::random_pd;
 using testing::rel_diff;
-
-Matrix random_matrix(std::mt19937& g, Eigen::Index r, Eigen::Index c) {
-  std::normal_distribution<double> d;
-  Matrix M(r, c);
-  for (Eigen::Index i = 0; i < r; ++i)
-    for (Eigen::Index j = 0; j < c; ++j) M(i, j) = d(g);
-  return M;
-}
-
-Matrix random_pd(std::mt19937& g, Eigen::Index n, double shift) {
-  const Matrix X = random_matrix(g, n, n);
-  return X * X.transpose() + shift * Matrix::Identity(n, n);
-}
 
 RiccatiOptions schur_options() {
   RiccatiOptions o;

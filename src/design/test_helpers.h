@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <string>
 
 #include "quadlab/core/types.h"
@@ -22,6 +23,22 @@ inline void expect_printed(double actual, const std::string& printed, const std:
   const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mant.size() - dot - 1);
   const double unit = std::pow(10.0, exp10 - decimals);
   EXPECT_NEAR(actual, v, unit) << what << " (printed " << printed << ")";
+}
+
+/// r × c matrix of independent standard normal entries drawn from g.
+inline Matrix random_matrix(std::mt19937& g, Eigen::Index r, Eigen::Index c) {
+  std::normal_distribution<double> d;
+  Matrix M(r, c);
+  for (Eigen::Index i = 0; i < r; ++i) {
+    for (Eigen::Index j = 0; j < c; ++j) M(i, j) = d(g);
+  }
+  return M;
+}
+
+/// Random symmetric positive definite n × n matrix X Xᵀ + shift·I (X from random_matrix).
+inline Matrix random_pd(std::mt19937& g, Eigen::Index n, double shift) {
+  const Matrix X = random_matrix(g, n, n);
+  return X * X.transpose() + shift * Matrix::Identity(n, n);
 }
 
 /// Integrates ẋ = f(x) by classical RK4 with step h for `steps` steps.

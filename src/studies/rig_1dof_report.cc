@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "report_support.h"
@@ -252,9 +253,13 @@ void add_rig_1dof_report(const Rig1DofStudy& s, const RigReportData& d, StudyOut
                                               "step response"));
     f.subplots.push_back(report::time_subplot(d.closed_t_s, {{"impulse response", d.closed_impulse}}, "φ [1/s]",
                                               "impulse response"));
+    const auto metric = [](const std::optional<double>& v, int digits) {
+      return v ? fmt::format("{:.{}f}", *v, digits) : std::string("—");
+    };
     render(f, "fig15_closed_loop",
-           "Unit-step response of the designed closed loop with its metrics (settling 0.246 s, overshoot 1 %, peak at "
-           "0.345 s) and its impulse response.");
+           "Unit-step response of the designed closed loop with its metrics (settling " +
+               metric(si.settling_time_s, 3) + " s, overshoot " + metric(si.overshoot_percent, 2) +
+               " %, peak at " + metric(si.peak_time_s, 3) + " s) and its impulse response.");
   }
 
   // ---- as published against physical ----
